@@ -1,0 +1,30 @@
+#pragma once
+#include <array>
+#include <cmath>
+
+namespace psph {
+
+// The simulation volume [0, L_x) x [0, L_y) x [0, L_z). Periodic or open; side lengths may differ.
+// For an open box, size is the extent used only to build the tree (the particles' bounding box).
+struct Box {
+  std::array<double, 3> size{1.0, 1.0, 1.0};
+  bool periodic = false;
+
+  // Minimum-image separation along one axis (identity for an open box).
+  double wrap(double dx, int axis) const {
+    if (!periodic) return dx;
+    const double L = size[axis];
+    if (dx > 0.5 * L) return dx - L;
+    if (dx < -0.5 * L) return dx + L;
+    return dx;
+  }
+  // Map a coordinate into [0, L) (identity for an open box).
+  double into_box(double x, int axis) const {
+    if (!periodic) return x;
+    const double L = size[axis];
+    x = std::fmod(x, L);
+    return x < 0.0 ? x + L : (x >= L ? x - L : x);
+  }
+};
+
+}  // namespace psph

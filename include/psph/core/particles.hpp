@@ -1,0 +1,63 @@
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace psph {
+
+using Vec3Field = std::array<std::vector<double>, 3>;
+
+// Gas particles in structure-of-arrays form: one contiguous array per field, indexed 0..size()-1.
+// Every field is listed once in for_each_field(), which is what resize(), permute() and (later)
+// MPI exchange and restart files use, so adding a field here is the only change they need.
+struct Particles {
+  // --- state read from ICs and evolved ---
+  std::vector<std::uint64_t> id;
+  Vec3Field pos, vel;
+  std::vector<double> mass;
+  std::vector<double> entropy;          // A, with P = A rho_bar^gamma
+  std::vector<double> internal_energy;  // u, specific internal energy
+  std::vector<double> h;                // kernel support radius (W = 0 for r >= h)
+
+  // --- kernel sums and derived per-particle quantities (density loop) ---
+  std::vector<double> density;   // kernel mass density rho = sum_j m_j W_ij(h_i)
+  std::vector<double> num_ngb;   // effective neighbour number (4 pi/3) h^3 ytilde / xtilde
+  std::vector<double> weight;    // x_i, thermodynamic-volume weight of the formulation
+  std::vector<double> y;         // y_i = sum_j x_j W_ij(h_i)
+  std::vector<double> ytilde;    // ytilde_i = sum_j xtilde_j W_ij(h_i)
+  std::vector<double> gradh;     // a_i, the grad-h correction factor (EOM-NOTES.md)
+  std::vector<double> pressure;  // P_i consistent with the evolved variable
+  std::vector<double> sound_speed;
+  std::vector<double> div_v;
+  std::vector<double> curl_v;  // |curl v|
+  std::vector<double> alpha;   // artificial-viscosity coefficient
+
+  // --- rates (force loop) ---
+  Vec3Field acc;
+  std::vector<double> dthermal_dt;  // dA/dt or du/dt, whichever the formulation evolves
+  std::vector<double> vsig_max;     // largest signal velocity with any neighbour
+
+  std::size_t size() const { return id.size(); }
+
+  template <class F>
+  void for_each_field(F&& f) {
+    f(id);
+    for (auto* v : {&pos, &vel, &acc})
+      for (auto& c : *v) f(c);
+    for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
+                    &ytilde, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
+                    &dthermal_dt, &vsig_max})
+      f(*s);
+  }
+
+  void resize(std::size_t n) {
+    for_each_field([n](auto& field) { field.resize(n); });
+  }
+
+  // Reorder every field so that new index k holds old index order[k].
+  void permute(std::span<const std::uint32_t> order);
+};
+
+}  // namespace psph

@@ -1,0 +1,19 @@
+# psph_core: everything but main(). Each module directory lists its own sources.
+add_library(psph_core STATIC)
+target_include_directories(psph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(psph_core PUBLIC MPI::MPI_CXX OpenMP::OpenMP_CXX
+                      ${HDF5_C_LIBRARIES} GSL::gsl fmt::fmt)
+target_include_directories(psph_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(psph_core PUBLIC PSPH_VERSION="${PROJECT_VERSION}")
+
+file(GLOB_RECURSE PSPH_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/params/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tree/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/domain/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/hydro/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+list(FILTER PSPH_CORE_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
+target_sources(psph_core PRIVATE ${PSPH_CORE_SOURCES})
+
+add_executable(psph app/main.cpp)
+target_link_libraries(psph PRIVATE psph_core CLI11::CLI11)
+set_target_properties(psph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

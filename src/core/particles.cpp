@@ -1,0 +1,13 @@
+#include "psph/core/particles.hpp"
+
+namespace psph {
+
+void Particles::permute(std::span<const std::uint32_t> order) {
+  for_each_field([order](auto& field) {
+    auto sorted = field;
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
+    field.swap(sorted);
+  });
+}
+
+}  // namespace psph
