@@ -1,1 +1,67 @@
-int main() { return 0; }
+// psph: the command line. Parses options, starts MPI, runs a parameter file, and turns errors
+// into one printed line and an exit status (2 bad input, 3 failed run, 1 internal error).
+#include <mpi.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "psph/app/run.hpp"
+#include "psph/core/error.hpp"
+#include "psph/params/param_set.hpp"
+
+namespace {
+
+struct Options {
+  std::string param_file;
+  bool print_params = false;
+  bool print_params_markdown = false;
+};
+
+int report(int rank, int status, const char* kind, const char* what) {
+  if (rank == 0) std::fprintf(stderr, "psph: %s: %s\n", kind, what);
+  return status;
+}
+
+int run_guarded(const Options& opt, int rank) {
+  try {
+    if (opt.print_params) return std::fputs(psph::params::print_params().c_str(), stdout), 0;
+    if (opt.print_params_markdown)
+      return std::fputs(psph::params::parameters_markdown().c_str(), stdout), 0;
+    psph::run_parameter_file(opt.param_file, MPI_COMM_WORLD);
+    return 0;
+  } catch (const psph::InputError& e) {
+    return report(rank, 2, "error", e.what());
+  } catch (const psph::RunError& e) {
+    return report(rank, 3, "run stopped", e.what());
+  } catch (const std::exception& e) {
+    return report(rank, 1, "internal error", e.what());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"psph: Lagrangian SPH (Hopkins 2012) with MPI.\n"
+               "Run as: mpirun -np N psph run.param"};
+  Options opt;
+  app.set_version_flag("--version", std::string("psph ") + PSPH_VERSION);
+  app.add_option("param_file", opt.param_file, "GADGET-style parameter file (Key value, % comments)");
+  app.add_flag("--print-params", opt.print_params,
+               "print every parameter with its default, unit and meaning, as a parameter file");
+  app.add_flag("--print-params-markdown", opt.print_params_markdown,
+               "print the parameter reference (docs/parameters.md)");
+  CLI11_PARSE(app, argc, argv);
+  if (opt.param_file.empty() && !opt.print_params && !opt.print_params_markdown) {
+    std::fputs(app.help().c_str(), stderr);
+    return 2;
+  }
+
+  MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int status = run_guarded(opt, rank);
+  MPI_Finalize();
+  return status;
+}
