@@ -9,7 +9,7 @@
 
 #include "psph/app/run.hpp"
 #include "psph/core/error.hpp"
-#include "psph/params/param_set.hpp"
+#include "psph/params/docs.hpp"
 
 namespace {
 

@@ -22,7 +22,9 @@ struct Presence {
   std::string text;  // defaulted: the default value as written in a file; optional: what applies
 };
 
-inline Presence default_value(std::string text) { return {Presence::Kind::defaulted, std::move(text)}; }
+inline Presence default_value(std::string text) {
+  return {Presence::Kind::defaulted, std::move(text)};
+}
 inline Presence required() { return {Presence::Kind::required, {}}; }
 inline Presence optional(std::string when_absent) {
   return {Presence::Kind::optional, std::move(when_absent)};

@@ -1,0 +1,128 @@
+// The table of every run-time parameter. To add a key, append a Spec to the group it belongs to
+// (or add a group and list it in registry()); docs/parameters.md and --print-params follow.
+#include "psph/params/registry.hpp"
+
+#include "psph/kernels/kernel.hpp"
+
+namespace psph::params {
+namespace {
+
+void append_run_control(std::vector<Spec>& t) {
+  t.push_back({.name = "InitCondFile", .type = Type::string, .unit = "path", .presence = required(),
+               .doc = "Initial-conditions file (GADGET HDF5); the .hdf5 suffix may be omitted."});
+  t.push_back({.name = "OutputDir", .type = Type::string, .unit = "path", .presence = required(),
+               .doc = "Directory for snapshots and run logs; created if it does not exist."});
+  t.push_back({.name = "SnapshotFileBase", .type = Type::string, .unit = "",
+               .presence = default_value("snapshot"),
+               .doc = "Prefix of the snapshot file names written into OutputDir."});
+  t.push_back({.name = "TimeBegin", .type = Type::real, .unit = "internal time",
+               .presence = default_value("0"), .min = at_least(0.0),
+               .doc = "Simulation time of the initial conditions."});
+  t.push_back({.name = "TimeMax", .type = Type::real, .unit = "internal time",
+               .presence = required(),
+               .doc = "Time at which the run ends with a last snapshot; must be >= TimeBegin."});
+  t.push_back({.name = "TimeBetSnapshot", .type = Type::real, .unit = "internal time",
+               .presence = default_value("0"), .min = at_least(0.0),
+               .doc = "Interval between snapshots; 0: snapshots only at TimeBegin and TimeMax."});
+  t.push_back({.name = "MaxSizeTimestep", .type = Type::real, .unit = "internal time",
+               .presence = optional("TimeMax - TimeBegin"), .min = above(0.0),
+               .doc = "Largest timestep any particle may take."});
+  t.push_back({.name = "MinSizeTimestep", .type = Type::real, .unit = "internal time",
+               .presence = default_value("0"), .min = at_least(0.0),
+               .doc = "The run stops with an error if a particle needs a timestep below this."});
+  t.push_back({.name = "CourantFac", .type = Type::real, .unit = "",
+               .presence = default_value("0.15"), .min = above(0.0), .max = at_most(1.0),
+               .doc = "Courant factor of the signal-velocity timestep criterion."});
+}
+
+void append_box_and_units(std::vector<Spec>& t) {
+  t.push_back({.name = "BoxSize", .type = Type::real_list, .unit = "internal length",
+               .presence = optional("the BoxSize of the IC header"), .min = above(0.0),
+               .doc = "Box side length: one value for a cube, or three (L_x L_y L_z)."});
+  t.push_back({.name = "PeriodicBoundariesOn", .type = Type::flag, .unit = "",
+               .presence = default_value("1"),
+               .doc = "1: periodic box; 0: open boundaries (the box then only bounds the tree)."});
+  t.push_back({.name = "UnitLength_in_cm", .type = Type::real, .unit = "cm",
+               .presence = default_value("3.085677581491367e21"),
+               .min = above(0.0), .doc = "Internal length unit (default 1 kpc)."});
+  t.push_back({.name = "UnitMass_in_g", .type = Type::real, .unit = "g",
+               .presence = default_value("1.98841586e43"),
+               .min = above(0.0), .doc = "Internal mass unit (default 1e10 solar masses)."});
+  t.push_back({.name = "UnitVelocity_in_cm_per_s", .type = Type::real, .unit = "cm/s",
+               .presence = default_value("1e5"), .min = above(0.0),
+               .doc = "Internal velocity unit (default 1 km/s); time unit = length / velocity."});
+}
+
+void append_sph(std::vector<Spec>& t) {
+  t.push_back({.name = "SphFormulation", .type = Type::choice, .unit = "",
+               .presence = default_value("pressure-entropy"),
+               .choices = {"density-entropy", "pressure-energy", "pressure-entropy", "morris96"},
+               .doc = "Equations of motion: Hopkins (2012) eq. 14, 18 or 21, or the "
+                      "non-conservative Morris (1996) form."});
+  t.push_back({.name = "SmoothingLengthWeight", .type = Type::choice, .unit = "",
+               .presence = default_value("number"), .choices = {"number", "same"},
+               .doc = "xtilde of the h constraint (Hopkins 2012 eq. 3): number = 1, same = x of "
+                      "the formulation."});
+  t.push_back({.name = "GradHTerms", .type = Type::flag, .unit = "", .presence = default_value("1"),
+               .doc = "1: include the grad-h factors f_ij (Hopkins 2012 eq. 12); 0: f_ij = 1."});
+  t.push_back({.name = "KernelType", .type = Type::choice, .unit = "",
+               .presence = default_value("cubic-spline"), .choices = kernel_names(),
+               .doc = "SPH kernel, with compact support radius h."});
+  t.push_back({.name = "DesNumNgb", .type = Type::real, .unit = "",
+               .presence = optional("the kernel's own neighbour number"), .min = above(0.0),
+               .doc = "N_ngb in the h constraint (4 pi/3) h^3 ytilde = N_ngb xtilde "
+                      "(Hopkins 2012 eq. 3)."});
+  t.push_back({.name = "MaxNumNgbDeviation", .type = Type::real, .unit = "",
+               .presence = default_value("1e-6"), .min = above(0.0),
+               .doc = "Tolerance of the smoothing-length solve on the neighbour-number "
+                      "constraint."});
+  t.push_back({.name = "GammaAdiabatic", .type = Type::real, .unit = "",
+               .presence = default_value("1.6666666666666667"), .min = above(1.0),
+               .doc = "Adiabatic index gamma of the ideal-gas equation of state."});
+}
+
+void append_viscosity(std::vector<Spec>& t) {
+  t.push_back({.name = "ArtViscScheme", .type = Type::choice, .unit = "",
+               .presence = default_value("morris-monaghan"),
+               .choices = {"morris-monaghan", "constant"},
+               .doc = "Artificial viscosity: per-particle time-dependent alpha (Morris & Monaghan "
+                      "1997) or a constant alpha."});
+  t.push_back({.name = "ArtBulkViscConst", .type = Type::real, .unit = "",
+               .presence = default_value("1.0"), .min = at_least(0.0),
+               .doc = "alpha of the constant scheme; alpha_max of the Morris-Monaghan scheme."});
+  t.push_back({.name = "ArtViscAlphaMin", .type = Type::real, .unit = "",
+               .presence = default_value("0.05"), .min = at_least(0.0),
+               .doc = "Floor of alpha in the Morris-Monaghan scheme (unused by the constant "
+                      "scheme)."});
+  t.push_back({.name = "ArtViscDecayTime", .type = Type::real, .unit = "h/c",
+               .presence = default_value("5.0"), .min = above(0.0),
+               .doc = "Decay time of alpha in units of h/c (Morris-Monaghan scheme)."});
+  t.push_back({.name = "BalsaraSwitch", .type = Type::flag, .unit = "",
+               .presence = default_value("1"),
+               .doc = "1: multiply the viscosity by the Balsara (1989) shear limiter."});
+}
+
+void append_output(std::vector<Spec>& t) {
+  t.push_back({.name = "OutputAccelerations", .type = Type::flag, .unit = "",
+               .presence = default_value("0"),
+               .doc = "1: also write the hydrodynamic accelerations into snapshots."});
+}
+
+std::vector<Spec> build_registry() {
+  std::vector<Spec> table;
+  append_run_control(table);
+  append_box_and_units(table);
+  append_sph(table);
+  append_viscosity(table);
+  append_output(table);
+  return table;
+}
+
+}  // namespace
+
+const std::vector<Spec>& registry() {
+  static const std::vector<Spec> table = build_registry();
+  return table;
+}
+
+}  // namespace psph::params
