@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+
 #include "psph/core/constants.hpp"
 
 namespace psph {
@@ -8,6 +10,7 @@ struct CubicSpline {
   static constexpr const char* name = "cubic-spline";
   static constexpr double default_num_ngb = 32.0;
   static constexpr double norm = 8.0 / constants::pi;
+  static constexpr std::array<double, 1> knots{0.5};
 
   static double w(double q) {
     if (q < 0.5) return norm * (1.0 - 6.0 * q * q + 6.0 * q * q * q);

@@ -6,8 +6,11 @@
 //   static constexpr double default_num_ngb;  // DesNumNgb when the parameter file omits it
 //   static double w(double q);                // dimensionless shape, q = r/h in [0, 1]
 //   static double dw_dq(double q);            // its derivative
+//   static constexpr std::array<double, n> knots;  // interior break points of the pieces,
+//                                                   // ascending (for quadrature and tests)
 // normalised so that W(r, h) = w(r/h) / h^3 integrates to 1 over the ball of radius h.
 // The engine never names a kernel: it calls dispatch_kernel() once, outside the loops.
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
