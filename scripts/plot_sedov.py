@@ -1,0 +1,119 @@
+"""Plot a psph Sedov-blast snapshot (ics/make_sedov.py setup) against the Sedov-Taylor solution.
+
+Panels as Hopkins (2012), Fig. 1: radial velocity, density (as n = rho / m_p) and temperature
+against radius from the box centre in kpc, each as the median and 1%-99% band of particle
+values in radial bins (default width 0.01 kpc, as the paper), with the analytic solution for the
+snapshot's time. The ambient density is the mean density sum(m) / V of the snapshot (exact for
+the uniform IC, whose mass is conserved); E defaults to the paper's 6.78e53 erg. T uses
+T = (gamma - 1) mu m_p u / k with mu = 1, as the IC generator. Prints the measured shock
+radius (peak of the binned median density) next to the analytic R(t). --energy-error prints
+a given dE/E on each panel.
+"""
+
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from psph_tools.profiles import (  # noqa: E402
+    binned_percentiles, radial_distance, radial_velocity, shock_radius)
+from psph_tools.sedov import SedovBlast  # noqa: E402
+from psph_tools.snapshot import choose_gamma, load_snapshot  # noqa: E402
+from psph_tools.units import (  # noqa: E402
+    KILOPARSEC_CM, KM_CM, MEGAYEAR_S, PROTON_MASS_G, specific_energy_from_temperature,
+    temperature_from_specific_energy)
+
+PANELS = (("v_r [km/s]", "linear"), ("n [cm$^{-3}$]", "linear"), ("T [K]", "log"))
+
+
+def blast_for(snap, energy_erg, gamma):
+    """SedovBlast in the snapshot's units, rho0 = total mass / box volume."""
+    rho0 = float(np.sum(snap.mass) / np.prod(snap.box))
+    return SedovBlast(energy_erg / snap.units.energy_erg, rho0, gamma)
+
+
+def physical(snap, rho, v, u, gamma, mu):
+    """(v_r in km/s, n = rho / m_p in cm^-3, T in K) from internal-unit arrays."""
+    units = snap.units
+    return (v * units.velocity_cm_per_s / KM_CM, rho * units.density_cgs / PROTON_MASS_G,
+            temperature_from_specific_energy(u * units.specific_energy_cgs, gamma, mu))
+
+
+def kpc_per_length_unit(snap):
+    """Conversion factor from the snapshot's length unit to kpc."""
+    return snap.units.length_cm / KILOPARSEC_CM
+
+
+def particle_profiles(snap, gamma, mu):
+    """Radius in kpc and the physical (v_r, n, T) of every particle about the box centre."""
+    if snap.density is None:
+        raise ValueError("the snapshot has no Density dataset (is it an IC file?)")
+    centre = 0.5 * snap.box
+    r = radial_distance(snap.pos, centre, snap.box)
+    v_r = radial_velocity(snap.pos, snap.vel, centre, snap.box)
+    return r * kpc_per_length_unit(snap), physical(snap, snap.density, v_r, snap.u, gamma, mu)
+
+
+def analytic_profiles(snap, blast, r_kpc, mu, t_ambient):
+    """Physical (v_r, n, T) of the Sedov solution at radii r_kpc, with T = t_ambient outside R."""
+    u_ambient = specific_energy_from_temperature(t_ambient, blast.gamma, mu) / snap.units.specific_energy_cgs
+    r = np.asarray(r_kpc) / kpc_per_length_unit(snap)
+    rho, v, p = blast.profiles(r, snap.time, (blast.gamma - 1.0) * blast.rho0 * u_ambient)
+    with np.errstate(divide="ignore"):  # T = inf where the similarity density underflows to 0
+        u = p / ((blast.gamma - 1.0) * rho)
+    return physical(snap, rho, v, u, blast.gamma, mu)
+
+
+def plot_sedov(snap, blast, output, bin_width=0.01, mu=1.0, t_ambient=10.0, energy_error=None):
+    """Write the three-panel figure (bin_width in kpc); returns the measured shock radius in kpc."""
+    r, fields = particle_profiles(snap, blast.gamma, mu)
+    edges = np.arange(0.0, 0.5 * np.min(snap.box) * kpc_per_length_unit(snap) + bin_width, bin_width)
+    grid = np.linspace(0.5 * bin_width, edges[-1], 2000)
+    exact = analytic_profiles(snap, blast, grid, mu, t_ambient)
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
+    for ax, (label, scale), values, line in zip(axes, PANELS, fields, exact):
+        prof = binned_percentiles(r, values, edges)
+        ax.fill_between(prof.centres, prof.low, prof.high, color="C0", alpha=0.3, lw=0, label="1-99%")
+        ax.plot(prof.centres, prof.median, color="C0", lw=1.2, label="median")
+        ax.plot(grid, line, "k--", lw=1.0, label="Sedov-Taylor")
+        ax.set(xlabel="r [kpc]", ylabel=label, yscale=scale, xlim=(0.0, edges[-1]))
+        if energy_error is not None:
+            ax.text(0.97, 0.95, f"$\\delta E/E$ = {energy_error:.2e}", transform=ax.transAxes,
+                    ha="right", va="top")
+    axes[0].legend(loc="upper left")
+    t_myr = snap.time * snap.units.time_s / MEGAYEAR_S
+    fig.suptitle(f"Sedov blast, t = {t_myr:.4g} Myr, N = {snap.n}")
+    fig.savefig(output, dpi=150)
+    plt.close(fig)
+    return shock_radius(r, snap.density, edges)
+
+
+def main(argv=None):
+    """Command line: SNAPSHOT [-o PNG] [--energy-error X] and the physical parameters."""
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("snapshot", help="psph snapshot (HDF5)")
+    p.add_argument("-o", "--output", default="sedov.png", help="image to write (default sedov.png)")
+    p.add_argument("--energy-error", type=float, help="dE/E to print on each panel")
+    p.add_argument("--energy", type=float, default=6.78e53, help="blast energy [erg]")
+    p.add_argument("--gamma", type=float, help="adiabatic index (default: the snapshot's, else 5/3)")
+    p.add_argument("--mu", type=float, default=1.0, help="mean molecular weight for T")
+    p.add_argument("--t-ambient", type=float, default=10.0, help="ambient temperature [K]")
+    p.add_argument("--bin-width", type=float, default=0.01, help="radial bin width [kpc]")
+    args = p.parse_args(argv)
+    snap = load_snapshot(args.snapshot)
+    if snap.time <= 0.0:
+        p.error(f"{args.snapshot} is at t = {snap.time}: the similarity solution needs t > 0")
+    blast = blast_for(snap, args.energy, choose_gamma(args.gamma, snap))
+    measured = plot_sedov(snap, blast, args.output, args.bin_width, args.mu, args.t_ambient,
+                          args.energy_error)
+    analytic = blast.shock_radius(snap.time) * kpc_per_length_unit(snap)
+    print(f"t = {snap.time:.6g}: shock radius measured {measured:.4f} kpc, analytic {analytic:.4f} kpc "
+          f"(bin width {args.bin_width} kpc); wrote {args.output}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
