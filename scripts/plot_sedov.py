@@ -18,6 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from psph_tools.conservation import energy_error  # noqa: E402
 from psph_tools.profiles import (  # noqa: E402
     binned_percentiles, radial_distance, radial_velocity, shock_radius)
 from psph_tools.sedov import SedovBlast  # noqa: E402
@@ -97,12 +98,15 @@ def main(argv=None):
     p.add_argument("snapshot", help="psph snapshot (HDF5)")
     p.add_argument("-o", "--output", default="sedov.png", help="image to write (default sedov.png)")
     p.add_argument("--energy-error", type=float, help="dE/E to print on each panel")
+    p.add_argument("--conservation", help="psph conservation.txt: print its dE/E on each panel")
     p.add_argument("--energy", type=float, default=6.78e53, help="blast energy [erg]")
     p.add_argument("--gamma", type=float, help="adiabatic index (default: the snapshot's, else 5/3)")
     p.add_argument("--mu", type=float, default=1.0, help="mean molecular weight for T")
     p.add_argument("--t-ambient", type=float, default=10.0, help="ambient temperature [K]")
     p.add_argument("--bin-width", type=float, default=0.01, help="radial bin width [kpc]")
     args = p.parse_args(argv)
+    if args.conservation:
+        args.energy_error = energy_error(args.conservation)
     snap = load_snapshot(args.snapshot)
     if snap.time <= 0.0:
         p.error(f"{args.snapshot} is at t = {snap.time}: the similarity solution needs t > 0")
