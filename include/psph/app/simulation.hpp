@@ -1,0 +1,52 @@
+#pragma once
+// One run: the particles, the tree, the hydro solver and the clock, advanced by a flat pipeline
+// of named, timed phases (tree -> density -> force -> kick/drift), with the domain layer sharing
+// explicitly named fields between phases.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "psph/app/conservation_log.hpp"
+#include "psph/app/run_setup.hpp"
+#include "psph/core/particles.hpp"
+#include "psph/core/phase_timers.hpp"
+#include "psph/domain/domain.hpp"
+#include "psph/hydro/hydro_solver.hpp"
+#include "psph/tree/octree.hpp"
+
+namespace psph {
+
+class Simulation {
+ public:
+  Simulation(const RunSetup& setup, InitialConditions ic, const Domain& domain);
+  // Prepares the state (h, thermal variable, first forces), writes snapshot 000, then steps to
+  // TimeMax writing snapshots every TimeBetSnapshot and a conservation row every step.
+  void run();
+
+ private:
+  void prepare(bool has_smoothing_length, ThermalVariable ic_thermal);
+  void build_tree(bool reorder);
+  void density_phase();
+  void force_phase();
+  void compute_hydro();
+  double next_timestep() const;
+  void write_snapshot();
+  void log_step(double dt, double step_wall);
+
+  const RunSetup& setup_;
+  const Domain& domain_;
+  Particles p_;
+  Octree tree_;
+  std::unique_ptr<HydroSolver> hydro_;
+  PhaseTimers timers_;
+  std::unique_ptr<ConservationLog> log_;  // root rank only
+  std::vector<std::uint32_t> all_;        // 0..N-1: every particle is active (global step)
+  std::vector<std::uint32_t> owned_;      // the part of all_ this rank updates
+  double time_ = 0.0;
+  long step_ = 0;
+  int snapshot_number_ = 0;
+  double next_snapshot_time_ = 0.0;
+  long long particle_updates_ = 0;
+};
+
+}  // namespace psph

@@ -1,0 +1,66 @@
+#include "psph/app/run_setup.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "psph/app/hydro_config_from_params.hpp"
+#include "psph/core/error.hpp"
+
+namespace psph {
+
+namespace {
+
+// Extent of the particles, for the BoxSize of an open box that gave none.
+std::array<double, 3> particle_extent(const Particles& p) {
+  std::array<double, 3> extent{};
+  for (int a = 0; a < 3; ++a) {
+    if (p.size() == 0) continue;
+    const auto [lo, hi] = std::minmax_element(p.pos[a].begin(), p.pos[a].end());
+    extent[a] = *hi - *lo;
+  }
+  return extent;
+}
+
+}  // namespace
+
+Box resolve_box(const params::ParamSet& params, const InitialConditions& ic) {
+  Box box;
+  box.periodic = params.flag("PeriodicBoundariesOn");
+  if (params.has("BoxSize")) {
+    const auto v = params.reals("BoxSize");
+    box.size = v.size() == 1 ? std::array{v[0], v[0], v[0]} : std::array{v[0], v[1], v[2]};
+  } else if (ic.box_size) {
+    box.size = *ic.box_size;
+  } else if (box.periodic) {
+    throw InputError(fmt::format(
+        "{}: BoxSize: not given, and the IC file {} has no Header BoxSize; a periodic run needs one",
+        params.source(), ic.file));
+  } else {
+    box.size = particle_extent(ic.particles);
+  }
+  return box;
+}
+
+RunSetup make_run_setup(const params::ParamSet& params, const InitialConditions& ic) {
+  RunSetup s{};
+  s.params = &params;
+  s.units = Units{params.real("UnitLength_in_cm"), params.real("UnitMass_in_g"),
+                  params.real("UnitVelocity_in_cm_per_s")};
+  s.box = resolve_box(params, ic);
+  s.hydro = hydro_config_from_params(params);
+  s.output_dir = params.text("OutputDir");
+  s.snapshot_base = params.text("SnapshotFileBase");
+  s.time_begin = params.real("TimeBegin");
+  s.time_max = params.real("TimeMax");
+  s.time_between_snapshots = params.real("TimeBetSnapshot");
+  s.max_dt = params.has("MaxSizeTimestep") ? params.real("MaxSizeTimestep")
+                                            : std::max(s.time_max - s.time_begin,
+                                                       std::numeric_limits<double>::min());
+  s.min_dt = params.real("MinSizeTimestep");
+  s.output_accelerations = params.flag("OutputAccelerations");
+  return s;
+}
+
+}  // namespace psph

@@ -1,0 +1,159 @@
+#include "psph/app/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "psph/core/error.hpp"
+#include "psph/hydro/leapfrog.hpp"
+#include "psph/hydro/thermal_state.hpp"
+#include "psph/io/snapshot_writer.hpp"
+#include "psph/tree/smoothing_length_guess.hpp"
+
+namespace psph {
+
+namespace {
+// Particle arrays are re-sorted into tree order every this many steps (locality only: the tree
+// is rebuilt every step and is exact whatever the order).
+constexpr long reorder_interval = 16;
+}  // namespace
+
+Simulation::Simulation(const RunSetup& setup, InitialConditions ic, const Domain& domain)
+    : setup_(setup), domain_(domain), p_(std::move(ic.particles)),
+      hydro_(make_hydro_solver(setup.hydro)), time_(setup.time_begin),
+      next_snapshot_time_(setup.time_begin) {
+  all_.resize(p_.size());
+  std::iota(all_.begin(), all_.end(), 0u);
+  owned_ = domain_.owned_subset(all_, p_.size());
+  prepare(ic.has_smoothing_length, ic.thermal);
+}
+
+void Simulation::build_tree(bool reorder) {
+  timers_.time("tree", [&] {
+    tree_.build(p_.pos, p_.h, p_.mass, setup_.box);
+    if (reorder) {
+      p_.permute(tree_.order());
+      tree_.relabel_in_tree_order();
+    }
+  });
+}
+
+void Simulation::density_phase() {
+  timers_.time("density", [&] {
+    domain_.collectively([&] { hydro_->density(p_, tree_, setup_.box, owned_); });
+    domain_.share(p_.size(), {&p_.h, &p_.weight, &p_.y, &p_.ytilde, &p_.gradh, &p_.density,
+                              &p_.num_ngb, &p_.pressure, &p_.sound_speed, &p_.div_v, &p_.curl_v});
+    tree_.refresh_h(p_.h);
+  });
+}
+
+void Simulation::force_phase() {
+  timers_.time("force", [&] {
+    domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned_); });
+    domain_.share(p_.size(), {&p_.acc[0], &p_.acc[1], &p_.acc[2], &p_.dthermal_dt, &p_.vsig_max});
+  });
+}
+
+void Simulation::compute_hydro() {
+  build_tree(step_ % reorder_interval == 0);
+  density_phase();
+  force_phase();
+}
+
+void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) {
+  if (!has_smoothing_length) {
+    build_tree(true);
+    p_.h = guess_smoothing_lengths(tree_, p_.pos, setup_.hydro.num_ngb);
+  }
+  build_tree(true);
+  initialize_alpha(p_, setup_.hydro.viscosity);
+  const ThermalVariable evolved = evolved_variable(setup_.hydro.formulation);
+  if (ic_thermal == ThermalVariable::entropy && evolved == ThermalVariable::entropy) {
+    p_.thermal_pred = p_.entropy;
+  } else if (ic_thermal == ThermalVariable::entropy) {
+    throw InputError(fmt::format("{}: SphFormulation: {} evolves u, but the ICs give entropy A; "
+                                 "give InternalEnergy (u) in the IC file",
+                                 setup_.params->key_location("SphFormulation"),
+                                 formulation_name(setup_.hydro.formulation)));
+  } else {
+    initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(); },
+                             [&](double x) { return domain_.max(x); });
+  }
+  p_.vel_pred = p_.vel;
+  density_phase();
+  force_phase();
+}
+
+double Simulation::next_timestep() const {
+  const CourantStep courant = courant_timestep(p_, all_, setup_.hydro.courant_fac);
+  double dt = limit_timestep(courant, setup_.max_dt, setup_.min_dt, p_);
+  const double next_stop = std::min(next_snapshot_time_, setup_.time_max);
+  return std::min(dt, next_stop - time_);
+}
+
+void Simulation::write_snapshot() {
+  timers_.time("snapshot", [&] {
+    update_thermal_bookkeeping(p_, setup_.hydro);
+    if (domain_.is_root()) {
+      SnapshotInfo info;
+      info.time = time_;
+      info.box = setup_.box;
+      info.units = setup_.units;
+      info.gamma = setup_.hydro.gamma;
+      info.formulation = std::string(formulation_name(setup_.hydro.formulation));
+      info.kernel = std::string(kernel_name(setup_.hydro.kernel));
+      info.num_ngb = setup_.hydro.num_ngb;
+      info.parameters = setup_.params->used();
+      info.evolved = evolved_variable(setup_.hydro.formulation);
+      info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
+      const auto name = fmt::format("{}_{:03d}.hdf5", setup_.snapshot_base, snapshot_number_);
+      domain_.collectively([&] { psph::write_snapshot(setup_.output_dir / name, p_, info); });
+    } else {
+      domain_.collectively([] {});
+    }
+  });
+  ++snapshot_number_;
+  next_snapshot_time_ = setup_.time_between_snapshots > 0
+                            ? setup_.time_begin + snapshot_number_ * setup_.time_between_snapshots
+                            : setup_.time_max;
+}
+
+void Simulation::log_step(double dt, double step_wall) {
+  if (!domain_.is_root()) return;
+  if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
+  update_thermal_bookkeeping(p_, setup_.hydro);
+  log_->append(step_, time_, dt, conserved_totals(p_, setup_.hydro));
+  if (step_ > 0)
+    fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
+               all_.size(), step_wall);
+  std::fflush(stdout);
+}
+
+void Simulation::run() {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  write_snapshot();
+  log_step(0.0, 0.0);
+  while (time_ < setup_.time_max) {
+    const auto step_start = clock::now();
+    const double dt = next_timestep();
+    const double stop = std::min(next_snapshot_time_, setup_.time_max);
+    kdk_step(p_, setup_.box, setup_.hydro, all_, dt, [&] { compute_hydro(); });
+    // Land exactly on an output time when the step was clamped to reach it.
+    time_ = time_ + dt >= stop ? stop : time_ + dt;
+    ++step_;
+    particle_updates_ += static_cast<long long>(all_.size());
+    log_step(dt, std::chrono::duration<double>(clock::now() - step_start).count());
+    if (time_ >= stop) write_snapshot();
+  }
+  const double wall = std::chrono::duration<double>(clock::now() - start).count();
+  if (!domain_.is_root()) return;
+  fmt::print("run summary: steps {}, particle updates {}, wall {:.3f} s, updates per second {:.4g}\n",
+             step_, particle_updates_, wall, particle_updates_ / std::max(wall, 1e-300));
+  for (const auto& [name, seconds] : timers_.totals())
+    fmt::print("  phase {:<10s} {:10.3f} s\n", name, seconds);
+}
+
+}  // namespace psph
