@@ -1,0 +1,34 @@
+#pragma once
+// Writing groups, attributes and datasets with the HDF5 C API. Every function throws
+// psph::RunError("<file>: <object>: <problem>") when HDF5 fails. Numbers are stored
+// little-endian in the width of the C++ type; strings as FIXED-length, NUL-terminated ASCII
+// (yt calls .decode() on string attributes, which variable-length strings do not support).
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "psph/io/hdf5_handle.hpp"
+#include "psph/io/hdf5_location.hpp"
+
+namespace psph::h5 {
+
+Group create_group(const Location& parent, const std::string& name);
+
+void write_attribute(const Location& object, const std::string& name, double value);
+void write_attribute(const Location& object, const std::string& name, std::int32_t value);
+void write_attribute(const Location& object, const std::string& name, std::span<const double> values);
+void write_attribute(const Location& object, const std::string& name,
+                     std::span<const std::int32_t> values);
+void write_attribute(const Location& object, const std::string& name,
+                     std::span<const std::uint32_t> values);
+void write_string_attribute(const Location& object, const std::string& name, std::string_view value);
+
+// Writes values as a rows x cols array, rows = values.size() / cols; cols == 1 gives a rank-1
+// dataset. Returns the open dataset so that the caller can attach attributes.
+Dataset write_dataset(const Location& group, const std::string& name, std::span<const double> values,
+                      hsize_t cols);
+Dataset write_dataset(const Location& group, const std::string& name,
+                      std::span<const std::uint64_t> values, hsize_t cols);
+
+}  // namespace psph::h5

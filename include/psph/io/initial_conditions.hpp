@@ -1,0 +1,36 @@
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+
+#include "psph/core/box.hpp"
+#include "psph/core/particles.hpp"
+#include "psph/hydro/hydro_config.hpp"
+
+namespace psph {
+
+// Gas particles read from a GADGET- or SWIFT-style HDF5 IC file, with what the header says.
+struct InitialConditions {
+  std::string file;      // the file actually read (path, or path + ".hdf5")
+  Particles particles;   // id, pos, vel, mass, h and the thermal variable; other fields 0
+  ThermalVariable thermal = ThermalVariable::energy;  // u in .internal_energy, A in .entropy
+  bool has_smoothing_length = false;      // false: h = 0, to be found by the density loop
+  std::optional<std::array<double, 3>> box_size;  // Header BoxSize (a scalar is a cube)
+  std::optional<double> time;                     // Header Time
+};
+
+// Reads path, or path + ".hdf5" when path itself does not exist. The thermal variable is u for
+// an InternalEnergy(ies) dataset, A for Entropy(ies), and A for InternalEnergy when Header
+// Flag_Entropy_ICs (scalar or per type) is non-zero, as in GADGET; InternalEnergy wins when
+// both are present. Masses come from Masses, else from Header MassTable[0] when non-zero.
+// A BoxSize of 0 (GADGET's value for open boundaries) counts as absent.
+// Throws psph::InputError("<file>: <object>: <problem>") for a missing or non-HDF5 file, a
+// missing Header, PartType0 or required dataset, mismatched lengths, NaN/Inf, non-positive
+// masses, negative u/A/h, duplicate IDs, other particle types, or multi-file ICs.
+InitialConditions read_initial_conditions(const std::string& path);
+
+// For a periodic box, throws psph::InputError naming the first particle ID outside [0, L) and
+// its position; does nothing for an open box.
+void check_inside_box(const Particles& p, const Box& box, const std::string& file);
+
+}  // namespace psph

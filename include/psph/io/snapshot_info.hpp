@@ -1,0 +1,30 @@
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "psph/core/box.hpp"
+#include "psph/core/units.hpp"
+#include "psph/hydro/hydro_config.hpp"
+
+namespace psph {
+
+// Everything a snapshot records besides the particles.
+struct SnapshotInfo {
+  double time = 0.0;  // internal time units
+  Box box;            // BoxSize: a scalar for a cube, a 3-vector otherwise
+  Units units = default_units();
+  double gamma = 5.0 / 3.0;
+  std::string formulation;  // SphFormulation, e.g. "pressure-entropy"
+  std::string kernel;       // KernelType, e.g. "cubic-spline"
+  double num_ngb = 32.0;    // DesNumNgb
+  std::vector<std::pair<std::string, std::string>> parameters;  // every parameter used, as text
+
+  // Optional PartType0 datasets: Acceleration, and the rate of the evolved thermal variable
+  // (RateOfChangeOfEntropy dA/dt or RateOfChangeOfInternalEnergy du/dt, from `evolved`).
+  ThermalVariable evolved = ThermalVariable::entropy;
+  bool write_acceleration = false;
+  bool write_thermal_rate = false;
+};
+
+}  // namespace psph

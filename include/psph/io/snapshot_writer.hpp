@@ -1,0 +1,23 @@
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "psph/core/particles.hpp"
+#include "psph/io/snapshot_info.hpp"
+
+namespace psph {
+
+// Called with the HDF5 path of each group and dataset once it is written. Tests throw from it
+// to check that a failed write leaves no file at the final name.
+using SnapshotWriteHook = std::function<void(const std::string& object)>;
+
+// Writes a GADGET-flavoured HDF5 snapshot (format: /work/shared/formats/snapshot-readers.md,
+// sections 1 and 3) that yt (gadget_hdf5) and pynbody read directly. The file is written to
+// "<path>.tmp", synced and renamed to path, so a file at path is always complete. On failure the
+// temporary file is removed and psph::RunError("<file>: <object>: <problem>") is thrown (or
+// whatever the hook threw).
+void write_snapshot(const std::filesystem::path& path, const Particles& p, const SnapshotInfo& info,
+                    const SnapshotWriteHook& after_each_object = {});
+
+}  // namespace psph

@@ -1,0 +1,100 @@
+#include "psph/io/ic_header.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "psph/core/error.hpp"
+#include "psph/io/hdf5_handle.hpp"
+#include "psph/io/hdf5_read.hpp"
+
+namespace psph {
+
+namespace {
+
+constexpr int max_types = 7;  // GADGET has 6 particle types, SWIFT 7
+
+[[noreturn]] void fail(const std::string& file, const std::string& object, const std::string& what) {
+  throw InputError(file + ": " + object + ": " + what);
+}
+
+std::optional<std::vector<double>> optional_attribute(const h5::Location& h, const char* name) {
+  if (!h5::has_attribute(h, name)) return std::nullopt;
+  std::vector<double> v = h5::read_attribute(h, name);
+  if (v.empty()) fail(h.file, h.attribute(name), "empty attribute");
+  return v;
+}
+
+// BoxSize as a scalar (cube) or 3-vector (SWIFT); all zeros mean "no box" (GADGET, open).
+std::optional<std::array<double, 3>> read_box_size(const h5::Location& h) {
+  const auto v = optional_attribute(h, "BoxSize");
+  if (!v) return std::nullopt;
+  if (v->size() != 1 && v->size() != 3)
+    fail(h.file, h.attribute("BoxSize"), fmt::format("{} values; expected 1 or 3", v->size()));
+  const std::array<double, 3> L = v->size() == 1 ? std::array{(*v)[0], (*v)[0], (*v)[0]}
+                                                 : std::array{(*v)[0], (*v)[1], (*v)[2]};
+  if (L == std::array<double, 3>{}) return std::nullopt;
+  for (const double side : L)
+    if (!std::isfinite(side) || side <= 0.0)
+      fail(h.file, h.attribute("BoxSize"), fmt::format("side {} is not positive and finite", side));
+  return L;
+}
+
+// Per-type counts: the largest of NumPart_ThisFile and NumPart_Total + 2^32 NumPart_Total_HighWord.
+std::vector<std::uint64_t> read_counts(const h5::Location& h) {
+  std::vector<std::uint64_t> counts(max_types, 0);
+  const auto merge = [&](const char* name, const char* high_name) {
+    const auto low = optional_attribute(h, name);
+    const auto high = high_name ? optional_attribute(h, high_name) : std::nullopt;
+    for (std::size_t k = 0; low && k < std::min<std::size_t>(low->size(), max_types); ++k) {
+      const double hi = high && k < high->size() ? (*high)[k] : 0.0;
+      if ((*low)[k] < 0.0 || hi < 0.0) fail(h.file, h.attribute(name), "negative particle count");
+      counts[k] = std::max(counts[k], static_cast<std::uint64_t>((*low)[k]) +
+                                          (static_cast<std::uint64_t>(hi) << 32));
+    }
+  };
+  merge("NumPart_ThisFile", nullptr);
+  merge("NumPart_Total", "NumPart_Total_HighWord");
+  return counts;
+}
+
+}  // namespace
+
+IcHeader read_ic_header(const h5::Location& root) {
+  const h5::Group group = h5::open_group(root, "Header");
+  const h5::Location h{group.get(), root.file, "/Header"};
+  if (const auto files = optional_attribute(h, "NumFilesPerSnapshot"); files && (*files)[0] > 1)
+    fail(h.file, h.attribute("NumFilesPerSnapshot"),
+         fmt::format("{} files; psph reads single-file ICs only", (*files)[0]));
+  IcHeader header;
+  header.count_of_type = read_counts(h);  // first: it rejects negative counts
+  if (const auto table = optional_attribute(h, "MassTable")) header.mass_table0 = (*table)[0];
+  if (const auto flag = optional_attribute(h, "Flag_Entropy_ICs")) header.entropy_flag = (*flag)[0] != 0;
+  if (const auto t = optional_attribute(h, "Time")) header.time = (*t)[0];
+  if (const auto n = optional_attribute(h, "NumPart_ThisFile"))
+    header.num_gas = static_cast<std::uint64_t>((*n)[0]);
+  header.box_size = read_box_size(h);
+  return header;
+}
+
+void reject_other_particle_types(const h5::Location& root, const IcHeader& header) {
+  for (int k = 1; k < max_types; ++k) {
+    const std::string name = "PartType" + std::to_string(k);
+    std::uint64_t count = header.count_of_type[k];
+    std::string where = "/Header attributes NumPart_ThisFile/NumPart_Total";
+    if (count == 0 && h5::has_member(root, name)) {
+      const h5::Group group = h5::open_group(root, name);
+      const h5::Location g{group.get(), root.file, root.child(name)};
+      for (const char* dataset : {"ParticleIDs", "Coordinates"})
+        if (h5::has_member(g, dataset)) count = std::max<std::uint64_t>(count, h5::rows_of(g, dataset));
+      where = g.path;
+    }
+    if (count > 0)
+      fail(root.file, where,
+           fmt::format("{} particles of type {}; psph is gas-only and reads PartType0 alone", count, k));
+  }
+}
+
+}  // namespace psph
