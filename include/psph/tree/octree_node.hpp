@@ -1,0 +1,27 @@
+#pragma once
+// Octree nodes, stored in depth-first (pre-)order with the root at index 0. A node's children
+// follow it directly; `next` skips its whole subtree, which makes walks stackless.
+#include <array>
+#include <cstdint>
+
+namespace psph {
+
+// What a neighbour walk reads: kept small and separate from the moments for cache efficiency.
+struct OctreeNode {
+  std::array<double, 3> box_centre;  // tight bounding box of the node's particles: centre ...
+  std::array<double, 3> box_half;    // ... and half extent per axis
+  double h_max;                      // largest support radius h among the node's particles
+  std::uint32_t begin, end;          // the node's particles are tree positions [begin, end)
+  std::uint32_t next;                // index of the first node after this subtree
+  bool leaf;
+};
+
+// Geometry of the cubic cell and mass moments (for Barnes-Hut gravity), same index as the node.
+struct OctreeCell {
+  std::array<double, 3> centre;
+  double half_width;
+  double mass;
+  std::array<double, 3> centre_of_mass;
+};
+
+}  // namespace psph

@@ -1,0 +1,214 @@
+#include "psph/tree/octree.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+#include "psph/tree/morton_key.hpp"
+
+namespace psph {
+
+struct Octree::Summary {
+  std::array<double, 3> lo{}, hi{};  // bounding box of the particles
+  double h_max = 0.0;
+  double mass = 0.0;
+  std::array<double, 3> mass_moment{};  // sum of m x
+
+  static Summary empty() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {{inf, inf, inf}, {-inf, -inf, -inf}, -inf, 0.0, {0.0, 0.0, 0.0}};
+  }
+  void add(const Summary& o) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], o.lo[a]);
+      hi[a] = std::max(hi[a], o.hi[a]);
+      mass_moment[a] += o.mass_moment[a];
+    }
+    h_max = std::max(h_max, o.h_max);
+    mass += o.mass;
+  }
+};
+
+struct Octree::BuildInput {
+  std::span<const std::uint64_t> keys;  // Morton keys in tree order
+  std::span<const double> mass;         // masses in build() order
+};
+
+namespace {
+
+// The cube the tree subdivides, and the largest coordinate magnitude (for roundoff margins).
+struct RootCube {
+  std::array<double, 3> origin;
+  double side;
+  double coordinate_scale;
+};
+
+RootCube root_cube(const Vec3Field& pos, const Box& box) {
+  RootCube cube{{0.0, 0.0, 0.0}, 0.0, 0.0};
+  for (int a = 0; a < 3; ++a) {
+    const auto [lo, hi] = std::minmax_element(pos[a].begin(), pos[a].end());
+    cube.origin[a] = *lo;
+    cube.side = std::max(cube.side, *hi - *lo);
+    cube.coordinate_scale = std::max({cube.coordinate_scale, std::abs(*lo), std::abs(*hi)});
+  }
+  if (box.periodic) {
+    cube.origin = {0.0, 0.0, 0.0};
+    cube.side = std::max({box.size[0], box.size[1], box.size[2]});
+  }
+  if (!(cube.side > 0.0)) cube.side = 1.0;  // all particles coincide: any cube holds them
+  cube.coordinate_scale = std::max(cube.coordinate_scale, cube.side);
+  return cube;
+}
+
+// (Morton key, particle index) for every particle, sorted by key.
+std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_keys(const Vec3Field& pos,
+                                                                 const RootCube& cube) {
+  const double inv_width = morton_grid_size / cube.side;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(pos[0].size());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    std::array<std::uint32_t, 3> g{};
+    for (int a = 0; a < 3; ++a) g[a] = morton_grid_index(pos[a][i], cube.origin[a], inv_width);
+    keys[i] = {morton_key(g[0], g[1], g[2]), static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+OctreeCell child_cell(const OctreeCell& parent, unsigned octant) {
+  const double q = 0.5 * parent.half_width;
+  OctreeCell child{parent.centre, q, 0.0, {0.0, 0.0, 0.0}};
+  child.centre[0] += (octant & 4u) ? q : -q;
+  child.centre[1] += (octant & 2u) ? q : -q;
+  child.centre[2] += (octant & 1u) ? q : -q;
+  return child;
+}
+
+// End of the run of keys in [first, end) whose octant at this level is <= octant.
+std::uint32_t octant_end(std::span<const std::uint64_t> keys, std::uint32_t first,
+                         std::uint32_t end, int level, unsigned octant) {
+  const auto it = std::partition_point(
+      keys.begin() + first, keys.begin() + end,
+      [level, octant](std::uint64_t key) { return morton_octant(key, level) <= octant; });
+  return static_cast<std::uint32_t>(it - keys.begin());
+}
+
+}  // namespace
+
+void Octree::build(const Vec3Field& pos, std::span<const double> h, std::span<const double> mass,
+                   const Box& box) {
+  const std::size_t n = pos[0].size();
+  if (pos[1].size() != n || pos[2].size() != n || h.size() != n || mass.size() != n)
+    throw std::invalid_argument("Octree::build: position, h and mass arrays differ in length");
+  if (n > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("Octree::build: more than 2^32-1 particles on one rank");
+  box_ = box;
+  nodes_.clear();
+  cells_.clear();
+  if (n == 0) {
+    order_.clear();
+    h_.clear();
+    for (auto& p : pos_) p.clear();
+    return;
+  }
+  const RootCube cube = root_cube(pos, box);
+  coordinate_scale_ = cube.coordinate_scale;
+  const auto sorted = sorted_keys(pos, cube);
+  std::vector<std::uint64_t> keys(n);
+  order_.resize(n);
+  h_.resize(n);
+  for (auto& p : pos_) p.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    keys[k] = sorted[k].first;
+    order_[k] = sorted[k].second;
+    for (int a = 0; a < 3; ++a) pos_[a][k] = pos[a][order_[k]];
+    h_[k] = h[order_[k]];
+  }
+  const double half = 0.5 * cube.side;
+  const OctreeCell root{{cube.origin[0] + half, cube.origin[1] + half, cube.origin[2] + half},
+                        half, 0.0, {0.0, 0.0, 0.0}};
+  build_subtree(BuildInput{keys, mass}, 0, static_cast<std::uint32_t>(n), 0, root);
+}
+
+Octree::Summary Octree::build_subtree(const BuildInput& in, std::uint32_t begin,
+                                      std::uint32_t end, int level, const OctreeCell& cell) {
+  const auto index = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.emplace_back();
+  cells_.push_back(cell);
+  const bool leaf = end - begin <= max_leaf_size_ || level == morton_bits_per_axis;
+  const Summary s =
+      leaf ? summarise_leaf(in, begin, end) : summarise_children(in, begin, end, level, cell);
+  store_node(index, s, begin, end, leaf);
+  return s;
+}
+
+Octree::Summary Octree::summarise_children(const BuildInput& in, std::uint32_t begin,
+                                           std::uint32_t end, int level,
+                                           const OctreeCell& cell) {
+  Summary total = Summary::empty();
+  std::uint32_t first = begin;
+  for (unsigned octant = 0; octant < 8; ++octant) {
+    const std::uint32_t stop = octant_end(in.keys, first, end, level, octant);
+    if (stop > first)
+      total.add(build_subtree(in, first, stop, level + 1, child_cell(cell, octant)));
+    first = stop;
+  }
+  return total;
+}
+
+Octree::Summary Octree::summarise_leaf(const BuildInput& in, std::uint32_t begin,
+                                       std::uint32_t end) const {
+  Summary s = Summary::empty();
+  for (std::uint32_t k = begin; k < end; ++k) {
+    const double m = in.mass[order_[k]];
+    for (int a = 0; a < 3; ++a) {
+      s.lo[a] = std::min(s.lo[a], pos_[a][k]);
+      s.hi[a] = std::max(s.hi[a], pos_[a][k]);
+      s.mass_moment[a] += m * pos_[a][k];
+    }
+    s.h_max = std::max(s.h_max, h_[k]);
+    s.mass += m;
+  }
+  return s;
+}
+
+void Octree::store_node(std::uint32_t index, const Summary& s, std::uint32_t begin,
+                        std::uint32_t end, bool leaf) {
+  OctreeNode& node = nodes_[index];
+  OctreeCell& cell = cells_[index];
+  for (int a = 0; a < 3; ++a) {
+    node.box_centre[a] = 0.5 * (s.lo[a] + s.hi[a]);
+    node.box_half[a] = 0.5 * (s.hi[a] - s.lo[a]);
+    // Massless nodes get the box centre, so the centre of mass always lies inside the node.
+    cell.centre_of_mass[a] = s.mass > 0.0 ? s.mass_moment[a] / s.mass : node.box_centre[a];
+  }
+  node.h_max = s.h_max;
+  node.begin = begin;
+  node.end = end;
+  node.next = static_cast<std::uint32_t>(nodes_.size());
+  node.leaf = leaf;
+  cell.mass = s.mass;
+}
+
+void Octree::relabel_in_tree_order() { std::iota(order_.begin(), order_.end(), 0u); }
+
+void Octree::refresh_h(std::span<const double> h) {
+  if (h.size() != order_.size())
+    throw std::invalid_argument("Octree::refresh_h: h has a different length than the tree");
+  for (std::size_t k = 0; k < order_.size(); ++k) h_[k] = h[order_[k]];
+  // Children follow their parent, so a reverse sweep updates children first.
+  for (auto i = static_cast<std::uint32_t>(nodes_.size()); i-- > 0;)
+    nodes_[i].h_max = subtree_h_max(i);
+}
+
+double Octree::subtree_h_max(std::uint32_t index) const {
+  const OctreeNode& node = nodes_[index];
+  if (node.leaf) return *std::max_element(h_.begin() + node.begin, h_.begin() + node.end);
+  double h_max = nodes_[index + 1].h_max;
+  for (std::uint32_t c = nodes_[index + 1].next; c < node.next; c = nodes_[c].next)
+    h_max = std::max(h_max, nodes_[c].h_max);
+  return h_max;
+}
+
+}  // namespace psph
