@@ -34,7 +34,7 @@ run_case() {
 }
 
 run_case missing_masses Masses
-run_case short_velocities Velocities Coordinates
+run_case short_velocities Velocities ParticleIDs
 run_case nan_coordinate Coordinates "ID 6"
 run_case zero_mass Masses "ID 8"
 run_case outside_box "ID 10"

@@ -34,3 +34,44 @@ def _write_snapshot(path, time, box, pos, vel, mass, u, units=None, **datasets):
 def write_snapshot():
     """Factory fixture: write_snapshot(path, time, box, pos, vel, mass, u, units=None, **datasets)."""
     return _write_snapshot
+
+
+def psph_binary():
+    """The psph executable under test: $PSPH_BINARY, else build/psph."""
+    import os
+
+    path = Path(os.environ.get("PSPH_BINARY", ROOT / "build" / "psph"))
+    if not path.exists():
+        pytest.fail(f"psph binary {path} not found: run scripts/build (or set PSPH_BINARY)")
+    return path
+
+
+def _run_psph(workdir, ic, ranks=1, **params):
+    """Run psph on `ic` with the given parameters (Key=value) in workdir; returns the output dir.
+
+    Raises AssertionError with psph's stderr if the run fails.
+    """
+    import os
+    import subprocess
+
+    workdir = Path(workdir)
+    out = workdir / "out"
+    lines = [f"InitCondFile {ic}", f"OutputDir {out}"]
+    lines += [f"{key} {value}" for key, value in params.items()]
+    param_file = workdir / "run.param"
+    param_file.write_text("\n".join(lines) + "\n")
+    cmd = [str(psph_binary()), str(param_file)]
+    if ranks > 1:
+        flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
+        flags += ["--oversubscribe"] if ranks > os.cpu_count() else []
+        cmd = ["mpirun", *flags, "-np", str(ranks), *cmd]
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "1"))
+    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
+    assert result.returncode == 0, f"psph failed ({result.returncode}):\n{result.stderr}"
+    return out
+
+
+@pytest.fixture
+def run_psph():
+    """Factory fixture: run_psph(workdir, ic, ranks=1, **params) -> output directory."""
+    return _run_psph
