@@ -16,12 +16,16 @@ hat is the central 4 x 4 x 4 cube and keeps the lattice's cubic symmetry (no net
 """
 
 import argparse
+import sys
+from pathlib import Path
 
 import numpy as np
 
-import units
-from gadget_hdf5 import write_ic
-from lattice import cubic_lattice, lattice_spacing, support_radius, wrap_into_box
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+from gadget_hdf5 import write_ic  # noqa: E402
+from lattice import cubic_lattice, lattice_spacing, support_radius, wrap_into_box  # noqa: E402
+from psph_tools.units import GADGET_UNITS as UNITS  # noqa: E402
+from psph_tools.units import PROTON_MASS_G, YEAR_S, specific_energy_from_temperature  # noqa: E402
 
 SIZES = {"ci": 32, "small": 64, "paper": 128}
 PAPER = {"box_kpc": 6.0, "n_h_cm3": 0.5, "temperature_k": 10.0, "energy_erg": 6.78e53,
@@ -49,10 +53,10 @@ def sedov_particles(n, box_kpc=6.0, n_h_cm3=0.5, temperature_k=10.0, energy_erg=
     """
     box = np.full(3, box_kpc)
     pos = wrap_into_box(cubic_lattice(n, (0.0, 0.0, 0.0), box), box)
-    rho0 = n_h_cm3 * units.PROTON_MASS_G / units.DENSITY_CGS
+    rho0 = n_h_cm3 * PROTON_MASS_G / UNITS.density_cgs
     mass = rho0 * box_kpc**3 / pos.shape[0]
-    u_background = units.specific_energy_from_temperature(temperature_k, gamma) / units.SPECIFIC_ENERGY_CGS
-    u_hot = energy_erg / units.ENERGY_ERG / (n_hot * mass)
+    u_background = specific_energy_from_temperature(temperature_k, gamma) / UNITS.specific_energy_cgs
+    u_hot = energy_erg / UNITS.energy_erg / (n_hot * mass)
     u = np.full(pos.shape[0], u_background)
     hot = nearest_to_centre(pos, 0.5 * box, n_hot, lattice_spacing(n, (0.0, 0.0, 0.0), box)[0])
     u[hot] += u_hot
@@ -85,7 +89,7 @@ def main(argv=None):
     ic = sedov_particles(n, args.box, args.n_h, args.temperature, args.energy, args.n_hot,
                          args.gamma, args.num_ngb)
     count = write_ic(args.output, ic["pos"], ic["vel"], ic["mass"], ic["u"], ic["box"], ic["h"])
-    t20 = 20.0e6 * units.YEAR_S / units.TIME_S
+    t20 = 20.0e6 * YEAR_S / UNITS.time_s
     print(f"N = {count} ({n}^3), m = {ic['mass'][0]:.6e}, rho0 = {ic['rho0']:.6e}, "
           f"u_background = {ic['u_background']:.6e}, u_hot = {ic['u_hot']:.6e} (internal units); "
           f"20 Myr = {t20:.6f} time units")

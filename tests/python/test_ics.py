@@ -7,9 +7,9 @@ from scipy.spatial import cKDTree
 
 import make_sedov
 import make_sod
-import units as ic_units
+from psph_tools.units import GADGET_UNITS
 from gadget_hdf5 import write_ic
-from psph_tools.units import temperature_from_specific_energy
+from psph_tools.units import specific_energy_from_temperature, temperature_from_specific_energy
 
 
 def small_ic(n=10, seed=0):
@@ -140,7 +140,7 @@ def test_sedov_total_energy(sedov_ic):
     # sum m u = E + N m u_background: only summation roundoff (N = 4096 terms) -> 1e-10.
     ic = sedov_ic
     e_internal = np.sum(ic["mass"] * ic["u"])
-    expected = 6.78e53 / ic_units.ENERGY_ERG + ic["u"].size * ic["mass"][0] * ic["u_background"]
+    expected = 6.78e53 / GADGET_UNITS.energy_erg + ic["u"].size * ic["mass"][0] * ic["u_background"]
     assert e_internal == pytest.approx(expected, rel=1e-10)
 
 
@@ -149,9 +149,9 @@ def test_sedov_density_and_temperature(sedov_ic):
     # independent implementation of the same formula) -> roundoff.
     ic = sedov_ic
     rho_mean = np.sum(ic["mass"]) / 6.0**3
-    assert rho_mean * ic_units.DENSITY_CGS == pytest.approx(0.5 * 1.67262192369e-24, rel=1e-13)
+    assert rho_mean * GADGET_UNITS.density_cgs == pytest.approx(0.5 * 1.67262192369e-24, rel=1e-13)
     cold = np.setdiff1d(np.arange(ic["u"].size), ic["hot"])
-    t = temperature_from_specific_energy(ic["u"][cold] * ic_units.SPECIFIC_ENERGY_CGS, 5.0 / 3.0)
+    t = temperature_from_specific_energy(ic["u"][cold] * GADGET_UNITS.specific_energy_cgs, 5.0 / 3.0)
     np.testing.assert_allclose(t, 10.0, rtol=1e-13)
     np.testing.assert_array_equal(ic["mass"], ic["mass"][0])
 
@@ -180,6 +180,6 @@ def test_sedov_file(tmp_path, capsys):
     assert head["BoxSize"].shape == () and head["BoxSize"] == 6.0
     assert len(np.unique(gas["ParticleIDs"])) == 512
     e = np.sum(gas["Masses"] * gas["InternalEnergy"])
-    assert e == pytest.approx(6.78e53 / ic_units.ENERGY_ERG + 512 * gas["Masses"][0] *
-                              ic_units.specific_energy_from_temperature(10.0, 5.0 / 3.0) /
-                              ic_units.SPECIFIC_ENERGY_CGS, rel=1e-10)
+    assert e == pytest.approx(6.78e53 / GADGET_UNITS.energy_erg + 512 * gas["Masses"][0] *
+                              specific_energy_from_temperature(10.0, 5.0 / 3.0) /
+                              GADGET_UNITS.specific_energy_cgs, rel=1e-10)

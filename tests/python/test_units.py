@@ -1,19 +1,8 @@
-"""The IC generators (ics/units.py) and psph_tools.units must use the same numbers."""
+"""psph_tools.units: the unit system and the temperature conversion."""
 
 import pytest
 
-import units as ic_units
 from psph_tools import units
-
-
-def test_constants_agree():
-    assert ic_units.PROTON_MASS_G == units.PROTON_MASS_G
-    assert ic_units.BOLTZMANN_ERG_PER_K == units.BOLTZMANN_ERG_PER_K
-    assert ic_units.LENGTH_CM == units.GADGET_UNITS.length_cm
-    assert ic_units.MASS_G == units.GADGET_UNITS.mass_g
-    assert ic_units.VELOCITY_CM_PER_S == units.GADGET_UNITS.velocity_cm_per_s
-    assert ic_units.ENERGY_ERG == pytest.approx(units.GADGET_UNITS.energy_erg, rel=1e-15)
-    assert ic_units.DENSITY_CGS == pytest.approx(units.GADGET_UNITS.density_cgs, rel=1e-15)
 
 
 def test_gadget_time_unit_is_0_9778_gyr():
@@ -25,4 +14,3 @@ def test_temperature_round_trip():
     # T(u(T)) = T with the same gamma and mu: roundoff.
     u = units.specific_energy_from_temperature(1.0e4, 1.4, 0.6)
     assert units.temperature_from_specific_energy(u, 1.4, 0.6) == pytest.approx(1.0e4, rel=1e-15)
-    assert ic_units.specific_energy_from_temperature(1.0e4, 1.4, 0.6) == pytest.approx(u, rel=1e-15)
