@@ -98,6 +98,7 @@ void Simulation::write_snapshot() {
     update_thermal_bookkeeping(p_, setup_.hydro);
     if (domain_.is_root()) {
       SnapshotInfo info;
+      info.format = parse_snapshot_format(setup_.params->text("SnapshotFormat"));
       info.time = time_;
       info.box = setup_.box;
       info.units = setup_.units;

@@ -57,6 +57,15 @@ void write_attribute(const Location& object, const std::string& name, std::span<
   write_raw_attribute(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size());
 }
 
+void write_attribute(const Location& object, const std::string& name, std::span<const float> values) {
+  write_raw_attribute(object, name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, values.data(), values.size());
+}
+
+void write_attribute(const Location& object, const std::string& name,
+                     std::span<const std::int64_t> values) {
+  write_raw_attribute(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, values.data(), values.size());
+}
+
 void write_attribute(const Location& object, const std::string& name,
                      std::span<const std::int32_t> values) {
   write_raw_attribute(object, name, H5T_STD_I32LE, H5T_NATIVE_INT32, values.data(), values.size());

@@ -11,31 +11,37 @@ using When = SnapshotField::When;
 // Descriptions are free text after the units in VarDescription: they must not contain the unit
 // names U_M, U_L, U_T, U_V or "[K]", which pynbody would parse as units.
 const std::array fields{
-    SnapshotField{"Coordinates", &Particles::pos, {0, 1, 0}, 0, "particle positions"},
-    SnapshotField{"Velocities", &Particles::vel, {0, 1, -1}, 0, "particle velocities"},
-    SnapshotField{"ParticleIDs", &Particles::id, {0, 0, 0}, 0, "unique particle identifiers"},
-    SnapshotField{"Masses", &Particles::mass, {1, 0, 0}, 0, "particle masses"},
-    SnapshotField{"InternalEnergy", &Particles::internal_energy, {0, 2, -2}, 0,
+    SnapshotField{"Coordinates", "Coordinates", &Particles::pos, {0, 1, 0}, 0, "particle positions"},
+    SnapshotField{"Velocities", "Velocities", &Particles::vel, {0, 1, -1}, 0, "particle velocities"},
+    SnapshotField{"ParticleIDs", "ParticleIDs", &Particles::id, {0, 0, 0}, 0,
+                  "unique particle identifiers"},
+    SnapshotField{"Masses", "Masses", &Particles::mass, {1, 0, 0}, 0, "particle masses"},
+    SnapshotField{"InternalEnergy", "InternalEnergies", &Particles::internal_energy, {0, 2, -2}, 0,
                   "specific internal energy u"},
-    SnapshotField{"Density", &Particles::density, {1, -3, 0}, 0,
+    SnapshotField{"Density", "Densities", &Particles::density, {1, -3, 0}, 0,
                   "kernel mass density sum_j m_j W(r_ij, H_i)"},
-    SnapshotField{"SmoothingLength", &Particles::h, {0, 1, 0}, 0,
+    SnapshotField{"SmoothingLength", "SmoothingLengths", &Particles::h, {0, 1, 0}, 0,
                   "kernel support radius H: W(r, H) = 0 for r >= H"},
-    SnapshotField{"Pressure", &Particles::pressure, {1, -1, -2}, 0, "pressure"},
-    SnapshotField{"Entropy", &Particles::entropy, {1, -1, -2}, -1,
+    SnapshotField{"Pressure", "Pressures", &Particles::pressure, {1, -1, -2}, 0, "pressure"},
+    SnapshotField{"Entropy", "Entropies", &Particles::entropy, {1, -1, -2}, -1,
                   "entropic function A, P = A rho^gamma"},
-    SnapshotField{"NumberOfNeighbours", &Particles::num_ngb, {0, 0, 0}, 0,
+    SnapshotField{"NumberOfNeighbours", "NumberOfNeighbours", &Particles::num_ngb, {0, 0, 0}, 0,
                   "effective neighbour number (4 pi / 3) H^3 ytilde / xtilde"},  // EOM-NOTES eq. 3
-    SnapshotField{"Alpha", &Particles::alpha, {0, 0, 0}, 0, "artificial-viscosity coefficient"},
-    SnapshotField{"Acceleration", &Particles::acc, {0, 1, -2}, 0, "acceleration",
+    SnapshotField{"Alpha", "ViscosityParameters", &Particles::alpha, {0, 0, 0}, 0,
+                  "artificial-viscosity coefficient"},
+    SnapshotField{"Acceleration", "Accelerations", &Particles::acc, {0, 1, -2}, 0, "acceleration",
                   When::acceleration},
-    SnapshotField{"RateOfChangeOfEntropy", &Particles::dthermal_dt, {1, -1, -3}, -1, "dA/dt",
-                  When::entropy_rate},
-    SnapshotField{"RateOfChangeOfInternalEnergy", &Particles::dthermal_dt, {0, 2, -3}, 0, "du/dt",
-                  When::energy_rate},
+    SnapshotField{"RateOfChangeOfEntropy", "RatesOfChangeOfEntropy", &Particles::dthermal_dt,
+                  {1, -1, -3}, -1, "dA/dt", When::entropy_rate},
+    SnapshotField{"RateOfChangeOfInternalEnergy", "RatesOfChangeOfInternalEnergy",
+                  &Particles::dthermal_dt, {0, 2, -3}, 0, "du/dt", When::energy_rate},
 };
 
 }  // namespace
+
+const char* SnapshotField::name_in(SnapshotFormat format) const {
+  return format == SnapshotFormat::swift ? swift_name : gadget_name;
+}
 
 UnitDims SnapshotField::dims_for(double gamma) const {
   // A = P / rho^gamma (Hopkins 2012, sec. 2: P_i = A_i (m_i / Delta V_i)^gamma); rho is M L^-3.

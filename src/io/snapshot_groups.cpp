@@ -22,10 +22,6 @@ constexpr std::array header_names{
     "Flag_Sfr", "Flag_Cooling", "Flag_StellarAge", "Flag_Metals", "Flag_Feedback",
     "Flag_DoublePrecision", "Flag_Entropy_ICs", "Time_GYR", "NumFiles", "Massarr"};
 
-h5::Location sub(const h5::Group& group, const h5::Location& root, const char* name) {
-  return h5::Location{group.get(), root.file, root.child(name)};
-}
-
 double time_in_gyr(const SnapshotInfo& info) {
   return info.time * info.units.time_s() / (1.0e9 * constants::year_s);
 }
@@ -57,9 +53,7 @@ void write_particle_counts(const h5::Location& header, std::size_t num_gas) {
 
 }  // namespace
 
-void write_header_group(const h5::Location& root, std::size_t num_gas, const SnapshotInfo& info) {
-  const h5::Group group = h5::create_group(root, "Header");
-  const h5::Location h = sub(group, root, "Header");
+void fill_gadget_header(const h5::Location& h, std::size_t num_gas, const SnapshotInfo& info) {
   write_particle_counts(h, num_gas);
   h5::write_attribute(h, "Time", info.time);
   h5::write_attribute(h, "Time_GYR", time_in_gyr(info));  // pynbody's time
@@ -76,9 +70,7 @@ void write_header_group(const h5::Location& root, std::size_t num_gas, const Sna
   h5::write_attribute(h, "Flag_DoublePrecision", 1);
 }
 
-void write_units_group(const h5::Location& root, const Units& units) {
-  const h5::Group group = h5::create_group(root, "Units");
-  const h5::Location u = sub(group, root, "Units");
+void fill_gadget_units(const h5::Location& u, const Units& units) {
   h5::write_attribute(u, "UnitLength_in_cm", units.length_cm);
   h5::write_attribute(u, "UnitMass_in_g", units.mass_g);
   h5::write_attribute(u, "UnitVelocity_in_cm_per_s", units.velocity_cm_per_s);
@@ -91,25 +83,31 @@ std::string stored_parameter_name(const std::string& name) {
   return shadows ? "psph:" + name : name;
 }
 
-// When /Parameters is non-empty, pynbody takes BoxSize (periodic images) and Time_GYR (else it
-// calls a cosmology age function) from it instead of /Header, so both are repeated here.
-void write_parameters_group(const h5::Location& root, const SnapshotInfo& info) {
-  const h5::Group group = h5::create_group(root, "Parameters");
-  const h5::Location p = sub(group, root, "Parameters");
+void write_parameter_strings(const h5::Location& p, const SnapshotInfo& info) {
   for (const auto& [name, value] : info.parameters)
     h5::write_string_attribute(p, stored_parameter_name(name), value);
+}
+
+// When /Parameters is non-empty, pynbody takes BoxSize (periodic images) and Time_GYR (else it
+// calls a cosmology age function) from it instead of /Header, so both are repeated here.
+void fill_gadget_parameters(const h5::Location& p, const SnapshotInfo& info) {
+  write_parameter_strings(p, info);
   write_box_size(p, info.box);
   h5::write_attribute(p, "Time_GYR", time_in_gyr(info));
 }
 
-void write_hydro_scheme_group(const h5::Location& root, const SnapshotInfo& info) {
-  const h5::Group group = h5::create_group(root, "HydroScheme");
-  const h5::Location s = sub(group, root, "HydroScheme");
+void fill_hydro_scheme(const h5::Location& s, const SnapshotInfo& info) {
+  const auto number = [&](const char* name, double value) {
+    if (info.format == SnapshotFormat::swift)
+      h5::write_one_element_attribute(s, name, value);  // swiftsimio reads [0]
+    else
+      h5::write_attribute(s, name, value);
+  };
   h5::write_string_attribute(s, "Code", std::string("psph ") + PSPH_VERSION);
   h5::write_string_attribute(s, "Scheme", info.formulation);
   h5::write_string_attribute(s, "Kernel function", info.kernel);
-  h5::write_attribute(s, "Kernel target N_ngb", info.num_ngb);
-  h5::write_attribute(s, "Adiabatic index", info.gamma);
+  number("Kernel target N_ngb", info.num_ngb);
+  number("Adiabatic index", info.gamma);
   h5::write_string_attribute(s, "Evolved thermal variable",
                              info.evolved == ThermalVariable::entropy ? "Entropy" : "InternalEnergy");
   h5::write_string_attribute(s, "Smoothing length",

@@ -12,8 +12,7 @@
 #include "psph/io/hdf5_handle.hpp"
 #include "psph/io/hdf5_write.hpp"
 #include "psph/io/snapshot_fields.hpp"
-#include "psph/io/snapshot_groups.hpp"
-#include "psph/io/unit_dims.hpp"
+#include "psph/io/snapshot_layout.hpp"
 
 namespace psph {
 
@@ -33,39 +32,33 @@ void check_length(std::size_t length, std::size_t n, const h5::Location& gas, co
                    std::to_string(length) + " entries for " + std::to_string(n) + " particles");
 }
 
-h5::Dataset write_field_data(const h5::Location& gas, const SnapshotField& f, const Particles& p) {
+h5::Dataset write_field_data(const h5::Location& gas, const char* name, const SnapshotField& f,
+                             const Particles& p) {
   return std::visit(
       [&](auto member) {
         const auto& field = p.*member;
         if constexpr (std::is_same_v<std::decay_t<decltype(field)>, Vec3Field>) {
-          for (const auto& component : field) check_length(component.size(), p.size(), gas, f.name);
-          return h5::write_dataset(gas, f.name, std::span<const double>(interleave(field)), 3);
+          for (const auto& component : field) check_length(component.size(), p.size(), gas, name);
+          return h5::write_dataset(gas, name, std::span<const double>(interleave(field)), 3);
         } else {
-          check_length(field.size(), p.size(), gas, f.name);
-          return h5::write_dataset(gas, f.name, std::span(field), 1);
+          check_length(field.size(), p.size(), gas, name);
+          return h5::write_dataset(gas, name, std::span(field), 1);
         }
       },
       f.member);
-}
-
-// Per-dataset units in the EAGLE style that pynbody reads (non-cosmological: a^0 h^0).
-void write_unit_attributes(const h5::Location& dset, const SnapshotField& f, const SnapshotInfo& info) {
-  const UnitDims dims = f.dims_for(info.gamma);
-  h5::write_attribute(dset, "CGSConversionFactor", cgs_conversion_factor(dims, info.units));
-  h5::write_attribute(dset, "aexp-scale-exponent", 0.0);
-  h5::write_attribute(dset, "h-scale-exponent", 0.0);
-  h5::write_string_attribute(dset, "VarDescription", unit_description(dims) + " " + f.description);
 }
 
 void write_gas_group(const h5::Location& root, const Particles& p, const SnapshotInfo& info,
                      const SnapshotWriteHook& hook) {
   const h5::Group group = h5::create_group(root, "PartType0");
   const h5::Location gas{group.get(), root.file, root.child("PartType0")};
+  const SnapshotLayout& layout = snapshot_layout(info.format);
   for (const SnapshotField& f : snapshot_fields()) {
     if (!f.wanted(info)) continue;
-    const h5::Dataset dset = write_field_data(gas, f, p);
-    write_unit_attributes(h5::Location{dset.get(), gas.file, gas.child(f.name)}, f, info);
-    if (hook) hook(gas.child(f.name));
+    const char* name = f.name_in(info.format);
+    const h5::Dataset dset = write_field_data(gas, name, f, p);
+    layout.write_dataset_units(h5::Location{dset.get(), gas.file, gas.child(name)}, f, info);
+    if (hook) hook(gas.child(name));
   }
 }
 
@@ -82,15 +75,13 @@ void write_file(const std::filesystem::path& file, const Particles& p, const Sna
   h5::File handle(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   if (!handle.valid()) throw RunError(file.string() + ": cannot create file" + h5::error_detail());
   const h5::Location root{handle.get(), file.string(), "/"};
-  const auto step = [&](const char* group, auto write) {
-    write();
-    if (hook) hook(root.child(group));
-  };
-  step("Header", [&] { write_header_group(root, p.size(), info); });
-  step("Units", [&] { write_units_group(root, info.units); });
-  step("Parameters", [&] { write_parameters_group(root, info); });
-  step("HydroScheme", [&] { write_hydro_scheme_group(root, info); });
-  step("PartType0", [&] { write_gas_group(root, p, info, hook); });
+  for (const SnapshotGroup& g : snapshot_layout(info.format).groups) {
+    const h5::Group group = h5::create_group(root, g.name);
+    g.fill(h5::Location{group.get(), root.file, root.child(g.name)}, p.size(), info);
+    if (hook) hook(root.child(g.name));
+  }
+  write_gas_group(root, p, info, hook);
+  if (hook) hook(root.child("PartType0"));
   if (!handle.close()) throw RunError(file.string() + ": closing failed" + h5::error_detail());
   sync_to_disk(file);
 }

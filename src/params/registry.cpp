@@ -2,6 +2,7 @@
 // (or add a group and list it in registry()); docs/parameters.md and --print-params follow.
 #include "psph/params/registry.hpp"
 
+#include "psph/io/snapshot_format.hpp"
 #include "psph/kernels/kernel.hpp"
 
 namespace psph::params {
@@ -43,7 +44,7 @@ void append_box_and_units(std::vector<Spec>& t) {
                .presence = default_value("1"),
                .doc = "1: periodic box; 0: open boundaries (the box then only bounds the tree)."});
   t.push_back({.name = "UnitLength_in_cm", .type = Type::real, .unit = "cm",
-               .presence = default_value("3.085677581491367e21"),
+               .presence = default_value("3.0856775814913673e21"),
                .min = above(0.0), .doc = "Internal length unit (default 1 kpc)."});
   t.push_back({.name = "UnitMass_in_g", .type = Type::real, .unit = "g",
                .presence = default_value("1.98841586e43"),
@@ -106,6 +107,10 @@ void append_output(std::vector<Spec>& t) {
   t.push_back({.name = "OutputAccelerations", .type = Type::flag, .unit = "",
                .presence = default_value("0"),
                .doc = "1: also write the hydrodynamic accelerations into snapshots."});
+  t.push_back({.name = "SnapshotFormat", .type = Type::choice, .unit = "",
+               .presence = default_value("gadget"), .choices = snapshot_format_names(),
+               .doc = "Snapshot layout: gadget (yt gadget_hdf5, pynbody) or swift (yt swift, "
+                      "pynbody, swiftsimio); see docs/snapshot-format.md."});
 }
 
 std::vector<Spec> build_registry() {

@@ -2,12 +2,9 @@
 // bitwise round trip through the IC reader, unit metadata, and atomic replacement on failure.
 #include <gtest/gtest.h>
 #include <hdf5.h>
-#include <unistd.h>
 
-#include <bit>
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -16,121 +13,15 @@
 #include "psph/io/initial_conditions.hpp"
 #include "psph/io/snapshot_groups.hpp"
 #include "psph/io/snapshot_writer.hpp"
+#include "test_snapshot_fixtures.hpp"
 
 namespace fs = std::filesystem;
 using namespace psph;
+using namespace psph::test;
 
 namespace {
 
-class SnapshotIo : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("psph_snapshot_io_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
-
-// Every field filled with distinct random values, so that a swapped or truncated field shows.
-Particles random_particles(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  Particles p;
-  p.resize(n);
-  p.for_each_field([&](auto& field) {
-    for (auto& x : field) x = static_cast<std::decay_t<decltype(x)>>(uniform(rng) * 1e6);
-  });
-  for (std::size_t i = 0; i < n; ++i) p.id[i] = 1000 + 7 * i;  // unique
-  for (auto& m : p.mass) m += 1.0;                             // positive
-  return p;
-}
-
-SnapshotInfo test_info() {
-  SnapshotInfo info;
-  info.time = 0.0204541;
-  info.box = Box{{6.0, 6.0, 6.0}, true};
-  info.units = default_units();
-  info.gamma = 5.0 / 3.0;
-  info.formulation = "pressure-entropy";
-  info.kernel = "cubic-spline";
-  info.num_ngb = 32.0;
-  info.parameters = {{"SphFormulation", "pressure-entropy"}, {"DesNumNgb", "32"},
-                     {"BoxSize", "6.0"}};
-  return info;
-}
-
-// --- raw HDF5 access, independent of the code under test ---
-
-struct Opened {
-  hid_t file;
-  explicit Opened(const fs::path& p) : file(H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)) {}
-  ~Opened() { H5Fclose(file); }
-};
-
-struct AttrInfo {
-  H5T_class_t type_class;
-  std::size_t type_size;
-  int rank;
-  hssize_t points;
-  bool variable_string;
-  H5T_str_t pad;
-};
-
-AttrInfo attr_info(hid_t file, const char* object, const char* name) {
-  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
-  EXPECT_GE(a, 0) << object << " " << name;
-  const hid_t t = H5Aget_type(a), s = H5Aget_space(a);
-  AttrInfo info{H5Tget_class(t), H5Tget_size(t), H5Sget_simple_extent_ndims(s),
-                H5Sget_simple_extent_npoints(s), H5Tis_variable_str(t) > 0, H5T_STR_ERROR};
-  if (info.type_class == H5T_STRING) info.pad = H5Tget_strpad(t);
-  H5Sclose(s);
-  H5Tclose(t);
-  H5Aclose(a);
-  return info;
-}
-
-std::vector<double> attr_doubles(hid_t file, const char* object, const char* name) {
-  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
-  const hid_t s = H5Aget_space(a);
-  std::vector<double> v(H5Sget_simple_extent_npoints(s));
-  H5Aread(a, H5T_NATIVE_DOUBLE, v.data());
-  H5Sclose(s);
-  H5Aclose(a);
-  return v;
-}
-
-std::string attr_string(hid_t file, const char* object, const char* name) {
-  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
-  const hid_t t = H5Aget_type(a);
-  std::string s(H5Tget_size(t), '\0');
-  H5Aread(a, t, s.data());
-  H5Tclose(t);
-  H5Aclose(a);
-  return s.substr(0, s.find('\0'));
-}
-
-bool has_link(hid_t file, const char* path) { return H5Lexists(file, path, H5P_DEFAULT) > 0; }
-
-std::vector<double> dataset_doubles(hid_t file, const std::string& path) {
-  const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  const hid_t s = H5Dget_space(d);
-  std::vector<double> v(H5Sget_simple_extent_npoints(s));
-  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(s);
-  H5Dclose(d);
-  return v;
-}
-
-bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
-  return true;
-}
+using SnapshotIo = SnapshotTest;
 
 // pynbody's reading of a VarDescription (gadgethdf.py, _get_units_from_description): a unit name
 // found in the text has power 1, or the number after '^' (pynbody drops the last character of the

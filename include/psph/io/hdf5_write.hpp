@@ -3,6 +3,7 @@
 // psph::RunError("<file>: <object>: <problem>") when HDF5 fails. Numbers are stored
 // little-endian in the width of the C++ type; strings as FIXED-length, NUL-terminated ASCII
 // (yt calls .decode() on string attributes, which variable-length strings do not support).
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -18,10 +19,21 @@ Group create_group(const Location& parent, const std::string& name);
 void write_attribute(const Location& object, const std::string& name, double value);
 void write_attribute(const Location& object, const std::string& name, std::int32_t value);
 void write_attribute(const Location& object, const std::string& name, std::span<const double> values);
+void write_attribute(const Location& object, const std::string& name, std::span<const float> values);
+void write_attribute(const Location& object, const std::string& name,
+                     std::span<const std::int64_t> values);
 void write_attribute(const Location& object, const std::string& name,
                      std::span<const std::int32_t> values);
 void write_attribute(const Location& object, const std::string& name,
                      std::span<const std::uint32_t> values);
+// A number stored as a 1-element array rather than a scalar (SWIFT's convention, which
+// swiftsimio indexes with [0]).
+template <class T>
+void write_one_element_attribute(const Location& object, const std::string& name, T value) {
+  const std::array<T, 1> values{value};
+  write_attribute(object, name, std::span<const T>(values));
+}
+
 void write_string_attribute(const Location& object, const std::string& name, std::string_view value);
 
 // Writes values as a rows x cols array, rows = values.size() / cols; cols == 1 gives a rank-1

@@ -1,6 +1,7 @@
 #pragma once
-// The groups of a snapshot besides PartType0 (GADGET flavour of
-// /work/shared/formats/snapshot-readers.md, section 3), each created in the file's root group.
+// The attributes of the groups besides PartType0 in the GADGET layout (section 3 of
+// /work/shared/formats/snapshot-readers.md), and the parts both layouts share. Each function
+// fills a group that the writer has created (see snapshot_layout.hpp for the order).
 #include <cstddef>
 #include <string>
 
@@ -10,16 +11,21 @@
 namespace psph {
 
 // /Header: particle counts, MassTable, Time, BoxSize, cosmology (none) and the GADGET flags.
-void write_header_group(const h5::Location& root, std::size_t num_gas, const SnapshotInfo& info);
+void fill_gadget_header(const h5::Location& header, std::size_t num_gas, const SnapshotInfo& info);
 // /Units: the internal units in cgs (pynbody reads them; yt assumes kpc, km/s, 1e10 Msun).
-void write_units_group(const h5::Location& root, const Units& units);
-// /Parameters: one fixed-length string per parameter used, plus BoxSize and Time_GYR (see .cpp).
-void write_parameters_group(const h5::Location& root, const SnapshotInfo& info);
-// /HydroScheme: formulation, kernel, N_ngb, gamma and the smoothing-length convention.
-void write_hydro_scheme_group(const h5::Location& root, const SnapshotInfo& info);
+void fill_gadget_units(const h5::Location& units, const Units& internal);
+// /Parameters: the parameters (below), plus BoxSize and Time_GYR as numbers (see .cpp).
+void fill_gadget_parameters(const h5::Location& parameters, const SnapshotInfo& info);
+
+// Both layouts: one fixed-length string attribute per parameter used, named by
+// stored_parameter_name().
+void write_parameter_strings(const h5::Location& parameters, const SnapshotInfo& info);
+// Both layouts: /HydroScheme, with formulation, kernel, N_ngb, gamma and the smoothing-length
+// convention; numbers are scalars (gadget) or 1-element arrays (swift).
+void fill_hydro_scheme(const h5::Location& scheme, const SnapshotInfo& info);
 
 // The name under which a parameter is stored in /Parameters: its own, or "psph:<name>" when it
-// would shadow a Header attribute (yt merges /Parameters over /Header).
+// would shadow a Header attribute (yt's gadget frontend merges /Parameters over /Header).
 std::string stored_parameter_name(const std::string& name);
 
 }  // namespace psph

@@ -6,13 +6,15 @@
 #include "psph/core/box.hpp"
 #include "psph/core/units.hpp"
 #include "psph/hydro/hydro_config.hpp"
+#include "psph/io/snapshot_format.hpp"
 
 namespace psph {
 
 // Everything a snapshot records besides the particles.
 struct SnapshotInfo {
+  SnapshotFormat format = SnapshotFormat::gadget;  // SnapshotFormat: layout and dataset names
   double time = 0.0;  // internal time units
-  Box box;            // BoxSize: a scalar for a cube, a 3-vector otherwise
+  Box box;            // BoxSize (gadget: a scalar for a cube; swift: always a 3-vector)
   Units units = default_units();
   double gamma = 5.0 / 3.0;
   std::string formulation;  // SphFormulation, e.g. "pressure-entropy"
