@@ -39,16 +39,20 @@ struct Particles {
   std::vector<double> dthermal_dt;  // dA/dt or du/dt, whichever the formulation evolves
   std::vector<double> vsig_max;     // largest signal velocity with any neighbour
 
+  // --- leapfrog predictions at the current drift time (read by the density and force loops) ---
+  Vec3Field vel_pred;                // predicted velocity
+  std::vector<double> thermal_pred;  // predicted A or u, whichever the formulation evolves
+
   std::size_t size() const { return id.size(); }
 
   template <class F>
   void for_each_field(F&& f) {
     f(id);
-    for (auto* v : {&pos, &vel, &acc})
+    for (auto* v : {&pos, &vel, &acc, &vel_pred})
       for (auto& c : *v) f(c);
     for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
                     &ytilde, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
-                    &dthermal_dt, &vsig_max})
+                    &dthermal_dt, &vsig_max, &thermal_pred})
       f(*s);
   }
 

@@ -1,0 +1,29 @@
+#pragma once
+// Conserved totals of the gas, with the thermal energy that the EOM conserves: from the
+// formulation's own volume dV_i = x_i / y_i (EOM-NOTES.md, traps), not from the kernel density.
+#include <array>
+
+#include "psph/core/particles.hpp"
+#include "psph/hydro/hydro_config.hpp"
+
+namespace psph {
+
+struct ConservedTotals {
+  double kinetic = 0.0;  // sum m v^2 / 2
+  double thermal = 0.0;  // sum m u_i, u_i = P_i dV_i / ((gamma - 1) m_i)
+  double total = 0.0;    // kinetic + thermal
+  std::array<double, 3> momentum{};          // sum m v
+  std::array<double, 3> angular_momentum{};  // sum m r x v, about the origin
+  // sum m_i A_i with A_i = P_i (dV_i / m_i)^gamma: the evolved A for the entropy formulations,
+  // the entropy function equivalent to (u_i, dV_i) for pressure-energy.
+  double entropy = 0.0;
+};
+
+// Local sums over this rank's particles (the caller reduces over ranks). Uses vel and the
+// density-loop fields (pressure, weight, y): call at a synchronisation point, after density().
+ConservedTotals conserved_totals(const Particles& p, const HydroConfig& cfg);
+
+// The specific internal energy the EOM conserves, u_i = P_i dV_i / ((gamma - 1) m_i).
+double consistent_internal_energy(const Particles& p, std::size_t i, double gamma);
+
+}  // namespace psph

@@ -1,0 +1,167 @@
+#pragma once
+// The density loop, one template for every formulation and kernel. Per active particle i:
+// solve the h constraint (Hopkins 2012 eq. 3) on a cached candidate list, then the kernel sums
+// y_i, ytilde_i, their h-derivatives and the grad-h factor a_i (EOM-NOTES.md), the kernel mass
+// density rho_i (§3.4), P_i and c_i consistent with the evolved variable, div v and |curl v|.
+// Reads the predicted state (vel_pred, thermal_pred), so x_j uses the current u_j or A_j.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include <fmt/format.h>
+
+#include "psph/core/error.hpp"
+#include "psph/core/particles.hpp"
+#include "psph/hydro/formulation.hpp"
+#include "psph/hydro/parallel_threshold.hpp"
+#include "psph/hydro/smoothing_length.hpp"
+#include "psph/kernels/kernel.hpp"
+#include "psph/tree/octree.hpp"
+
+namespace psph {
+
+// Kernel sums of one particle at its final h; y, ytilde, rho carry the factor h^-3.
+struct DensitySums {
+  double y = 0.0, ytilde = 0.0, rho = 0.0;
+  double dy = 0.0;         // sum_j x_j (3 w + q w'), so that h dy/dh = -h^-3 dy
+  double dytilde_q = 0.0;  // sum_j xtilde_j q w', so that 3 ytilde + h dytilde/dh = -h^-3 dytilde_q
+  double div = 0.0;        // rho_i div v_i
+  std::array<double, 3> curl{};  // rho_i curl v_i
+};
+
+namespace density_detail {
+
+// Candidates are gathered out to this multiple of h (1.05^3 = 1.16 times the neighbours); h
+// rarely grows more than that in one step (drift() predicts it), else the list is re-gathered.
+inline constexpr double search_margin = 1.05;
+
+// x_i of every particle from its predicted thermal state (neighbours need it, active or not).
+template <class Form>
+void compute_weights(Particles& p, double gamma) {
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t i = 0; i < n; ++i)
+    p.weight[i] = Form::volume::weight(p.mass[i], p.thermal_pred[i], gamma);
+}
+
+template <class Form>
+void gather_candidates(const Octree& tree, const Particles& p, std::uint32_t i, double radius,
+                       NeighbourCandidates& c) {
+  c.clear(radius);
+  tree.for_each_within({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, radius,
+                       [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+                         c.push(j, dx, dy, dz, r2, Form::h_weight::tilde(p.weight[j]));
+                       });
+}
+
+// Solves the constraint of particle i starting from p.h[i]; re-gathers if h leaves the list.
+template <class Form, class K>
+HStatus solve_h(const Octree& tree, const Particles& p, std::uint32_t i, const HydroConfig& cfg,
+                NeighbourCandidates& c, SmoothingLengthSearch& s) {
+  s = SmoothingLengthSearch{.h = p.h[i]};
+  if (!(s.h > 0.0) || !std::isfinite(s.h)) return HStatus::failed;
+  const double xtilde_i = Form::h_weight::tilde(p.weight[i]);
+  HStatus status = HStatus::needs_wider_search;
+  while (status == HStatus::needs_wider_search) {
+    gather_candidates<Form>(tree, p, i, search_margin * s.h, c);
+    status = s.template iterate<K>(c, xtilde_i, cfg.num_ngb, cfg.max_ngb_deviation);
+  }
+  return status;
+}
+
+// The sums of DensitySums over the candidates within h (EOM-NOTES.md definitions). div v and
+// curl v are the standard SPH estimates (1/rho_i) sum_j m_j (v_j - v_i) . grad_i W_ij(h_i) and
+// (1/rho_i) sum_j m_j (v_j - v_i) x grad_i W_ij(h_i) (Monaghan 1992, ARA&A 30, 543, §2).
+template <class Form, class K>
+DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCandidates& c,
+                        double h) {
+  DensitySums s;
+  const double h_inv = 1.0 / h;
+  const double vx = p.vel_pred[0][i], vy = p.vel_pred[1][i], vz = p.vel_pred[2][i];
+  for (const Candidate& n : c.list) {
+    const double q = n.r * h_inv;
+    if (q >= 1.0) continue;
+    const std::uint32_t j = n.index;
+    const double w = K::w(q), dw = K::dw_dq(q), x_j = p.weight[j], m_j = p.mass[j];
+    s.y += x_j * w;
+    s.ytilde += n.xtilde * w;
+    s.rho += m_j * w;
+    s.dy += x_j * (3.0 * w + q * dw);
+    s.dytilde_q += n.xtilde * q * dw;
+    if (n.r == 0.0) continue;
+    const double g = m_j * dw / n.r;
+    const double dvx = p.vel_pred[0][j] - vx, dvy = p.vel_pred[1][j] - vy,
+                 dvz = p.vel_pred[2][j] - vz;
+    s.div += g * (dvx * n.dx + dvy * n.dy + dvz * n.dz);
+    s.curl[0] += g * (dvz * n.dy - dvy * n.dz);
+    s.curl[1] += g * (dvx * n.dz - dvz * n.dx);
+    s.curl[2] += g * (dvy * n.dx - dvx * n.dy);
+  }
+  const double h_inv3 = h_inv * h_inv * h_inv, h_inv4 = h_inv3 * h_inv;
+  s.y *= h_inv3, s.ytilde *= h_inv3, s.rho *= h_inv3;
+  s.div *= h_inv4;
+  for (double& cc : s.curl) cc *= h_inv4;
+  return s;
+}
+
+template <class Form>
+void store_density(Particles& p, std::uint32_t i, const DensitySums& s,
+                   const SmoothingLengthSearch& search, const HydroConfig& cfg) {
+  p.h[i] = search.h;
+  p.num_ngb[i] = search.n;
+  p.y[i] = s.y, p.ytilde[i] = s.ytilde, p.density[i] = s.rho;
+  // a_i = [(h/3 ytilde) dy/dh] / [1 + (h/3 ytilde) dytilde/dh] (EOM-NOTES.md), in sum form.
+  p.gradh[i] = cfg.grad_h_terms && s.dytilde_q != 0.0 ? s.dy / s.dytilde_q : 0.0;
+  const double rho_bar = p.mass[i] * s.y / p.weight[i];  // m / dV, dV = x / y (Hopkins 2012 eq. 8)
+  const double pressure = consistent_pressure<Form::evolves>(rho_bar, p.thermal_pred[i], cfg.gamma);
+  p.pressure[i] = pressure;
+  p.sound_speed[i] = std::sqrt(cfg.gamma * pressure / rho_bar);  // ideal gas: c^2 = gamma P / rho
+  p.div_v[i] = s.div / s.rho;
+  p.curl_v[i] = std::hypot(s.curl[0], s.curl[1], s.curl[2]) / s.rho;
+}
+
+struct HFailure {
+  std::uint32_t index;
+  SmoothingLengthSearch search;
+};
+
+inline RunError h_failure_error(const Particles& p, const HFailure& f, const HydroConfig& cfg) {
+  const std::uint32_t i = f.index;
+  return RunError(fmt::format(
+      "smoothing length of particle ID {} at ({:.9g}, {:.9g}, {:.9g}) did not converge after {} "
+      "iterations: N(h = {:.9g}) = {:.9g}, DesNumNgb {} +- {:g}, last bracket [{:.9g}, {:.9g}]",
+      p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], f.search.iterations, f.search.h,
+      f.search.n, cfg.num_ngb, cfg.max_ngb_deviation, f.search.lo, f.search.hi));
+}
+
+}  // namespace density_detail
+
+// The density loop over the active particles (OpenMP); throws RunError if some h fails.
+template <class Form, class K>
+void density_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
+                  std::span<const std::uint32_t> active) {
+  using namespace density_detail;
+  compute_weights<Form>(p, cfg.gamma);
+  std::optional<HFailure> failure;
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel if (n >= min_parallel_neighbour_loop)
+  {
+    NeighbourCandidates c;
+    SmoothingLengthSearch s{.h = 0.0};
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t k = 0; k < n; ++k) {
+      const std::uint32_t i = active[k];
+      if (solve_h<Form, K>(tree, p, i, cfg, c, s) != HStatus::converged) {
+#pragma omp critical(psph_density_failure)
+        if (!failure || p.id[i] < p.id[failure->index]) failure = HFailure{i, s};
+        continue;
+      }
+      store_density<Form>(p, i, kernel_sums<Form, K>(p, i, c, s.h), s, cfg);
+    }
+  }
+  if (failure) throw h_failure_error(p, *failure, cfg);
+}
+
+}  // namespace psph

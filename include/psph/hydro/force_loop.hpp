@@ -1,0 +1,145 @@
+#pragma once
+// The force loop, one template for every formulation and kernel: for each active particle, the
+// pair terms of pair_terms.hpp over every neighbour j with r_ij < max(h_i, h_j). Writes acc,
+// dthermal_dt (du/dt or dA/dt) and vsig_max. Needs the density-loop fields of all neighbours.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "psph/core/particles.hpp"
+#include "psph/hydro/formulation.hpp"
+#include "psph/hydro/pair_terms.hpp"
+#include "psph/hydro/parallel_threshold.hpp"
+#include "psph/kernels/kernel.hpp"
+#include "psph/tree/octree.hpp"
+
+namespace psph {
+
+// What a pair term reads of one particle, packed so that a neighbour costs two cache lines.
+struct alignas(64) ForceInput {
+  double vx, vy, vz;        // predicted velocity
+  double h_inv;
+  double mass;
+  double x, xtilde;         // volume weight x and smoothing-length weight xtilde
+  double q;                 // x P / y^2
+  double a;                 // grad-h factor a (0 with GradHTerms off)
+  double pressure, rho, c;  // rho: kernel mass density (viscosity, Morris 1996)
+  double alpha, balsara;    // viscosity coefficient, Balsara factor (1 with the switch off)
+  double g;                 // heating weight (EntropyVolume::heating_weight; else 0)
+};
+
+// Sums over the neighbours of one particle.
+struct ForceSums {
+  double fx = 0.0, fy = 0.0, fz = 0.0;  // m_i dv_i/dt
+  double du_adiabatic = 0.0;            // m_i du_i/dt from the EOM (u formulations)
+  double du_viscous = 0.0;              // m_i du_i/dt from the viscosity
+  double vsig_max = 0.0;
+  double heat_sum = 0.0;  // sum_j g_j W_ij(h_j), j = i included (HeatingState::neighbour_sum)
+};
+
+namespace force_detail {
+
+template <class Form>
+double heating_weight(double x, double y, double a, double gamma) {
+  if constexpr (Form::volume::heating_needs_neighbour_sum)
+    return Form::volume::heating_weight(x, y, a, gamma, Form::h_weight::tracks_x);
+  else return 0.0;
+}
+
+template <class Form>
+ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& cfg) {
+  const ViscosityConfig& v = cfg.viscosity;
+  const double x = p.weight[i];
+  return ForceInput{
+      .vx = p.vel_pred[0][i], .vy = p.vel_pred[1][i], .vz = p.vel_pred[2][i],
+      .h_inv = 1.0 / p.h[i], .mass = p.mass[i],
+      .x = x, .xtilde = Form::h_weight::tilde(x),
+      .q = x * p.pressure[i] / (p.y[i] * p.y[i]),
+      .a = p.gradh[i],
+      .pressure = p.pressure[i], .rho = p.density[i], .c = p.sound_speed[i],
+      .alpha = v.scheme == ViscosityScheme::constant ? v.alpha : p.alpha[i],
+      .balsara = v.balsara ? balsara_factor(p.div_v[i], p.curl_v[i], p.sound_speed[i], p.h[i])
+                           : 1.0,
+      .g = heating_weight<Form>(x, p.y[i], p.gradh[i], cfg.gamma)};
+}
+
+// Adds the pair (a = i, b = j) to the sums of i; dx = r_i - r_j, r2 = |dx|^2 > 0.
+template <class Form, class K>
+inline void add_pair(const ForceInput& a, const ForceInput& b, double dx, double dy, double dz,
+                     double r2, ForceSums& s) {
+  const double r = std::sqrt(r2), r_inv = 1.0 / r;
+  const double dw_a = kernel_dw_dr<K>(r, a.h_inv) * r_inv;
+  const double dw_b = kernel_dw_dr<K>(r, b.h_inv) * r_inv;
+  const double vdx = (a.vx - b.vx) * dx + (a.vy - b.vy) * dy + (a.vz - b.vz) * dz;
+  const double w = vdx * r_inv;
+  const double v_sig = signal_velocity(a.c, b.c, w);
+  const double pi = viscosity_pi(viscosity_alpha_ij(a.alpha, b.alpha, a.balsara, b.balsara), v_sig,
+                                 w, a.rho, b.rho);
+  const double visc = viscosity_pair(a.mass, b.mass, pi, dw_a, dw_b);
+  double pressure_term, half_a = 0.0;
+  if constexpr (Form::gradient == PressureGradient::lagrangian) {
+    half_a = eom_half(a.q, a.a, b.x, b.xtilde, dw_a);
+    pressure_term = half_a + eom_half(b.q, b.a, a.x, a.xtilde, dw_b);
+  } else {
+    pressure_term = morris96_pair(a.mass, b.mass, a.pressure, b.pressure, a.rho, b.rho, dw_a, dw_b);
+  }
+  const double total = pressure_term + visc;
+  s.fx -= total * dx, s.fy -= total * dy, s.fz -= total * dz;
+  s.du_adiabatic += half_a * vdx;
+  s.du_viscous += 0.5 * visc * vdx;
+  s.vsig_max = std::max(s.vsig_max, v_sig);
+  if constexpr (Form::volume::heating_needs_neighbour_sum)
+    s.heat_sum += b.g * kernel_w<K>(r, b.h_inv);
+}
+
+template <class Form, class K>
+ForceSums particle_sums(const Particles& p, const Octree& tree, std::span<const ForceInput> in,
+                        std::uint32_t i) {
+  ForceSums s;
+  s.vsig_max = in[i].c;  // a particle without neighbours still has a sound-crossing time
+  s.heat_sum = in[i].g * kernel_w<K>(0.0, in[i].h_inv);  // the self term of the heating sum
+  tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
+                          [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+                            if (r2 > 0.0) add_pair<Form, K>(in[i], in[j], dx, dy, dz, r2, s);
+                          });
+  return s;
+}
+
+template <class Form>
+void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, double gamma) {
+  const double m_inv = 1.0 / p.mass[i];
+  p.acc[0][i] = s.fx * m_inv, p.acc[1][i] = s.fy * m_inv, p.acc[2][i] = s.fz * m_inv;
+  p.vsig_max[i] = s.vsig_max;
+  if constexpr (Form::evolves == ThermalVariable::energy) {
+    p.dthermal_dt[i] = (s.du_adiabatic + s.du_viscous) * m_inv;  // EOM-NOTES.md energy equation
+  } else {
+    // m_i du_i = (dE_th/dA_i) dA_i: viscous heating into A, conserving energy (formulation.hpp).
+    const HeatingState k{.m = p.mass[i], .x = p.weight[i], .y = p.y[i], .A = p.thermal_pred[i],
+                         .a = p.gradh[i], .neighbour_sum = s.heat_sum, .gamma = gamma,
+                         .h_tracks_x = Form::h_weight::tracks_x};
+    p.dthermal_dt[i] = s.du_viscous / Form::volume::energy_per_entropy(k);
+  }
+}
+
+}  // namespace force_detail
+
+// The force loop over the active particles (OpenMP). `inputs` is scratch storage, reused.
+template <class Form, class K>
+void force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
+                std::span<const std::uint32_t> active, std::vector<ForceInput>& inputs) {
+  using namespace force_detail;
+  const auto n_all = static_cast<std::int64_t>(p.size());
+  inputs.resize(p.size());
+#pragma omp parallel for schedule(static) if (n_all >= min_parallel_particles)
+  for (std::int64_t i = 0; i < n_all; ++i) inputs[i] = force_input<Form>(p, i, cfg);
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = active[k];
+    store_forces<Form>(p, i, particle_sums<Form, K>(p, tree, inputs, i), cfg.gamma);
+  }
+}
+
+}  // namespace psph

@@ -1,0 +1,56 @@
+#pragma once
+// Run-time choices of the SPH hydrodynamics (Hopkins 2012, §2-3). The lead fills this from the
+// parameter file; the names accepted by the parse_* functions are the parameter-file values.
+#include <string_view>
+
+#include "psph/kernels/kernel.hpp"
+
+namespace psph {
+
+// Equations of motion (SphFormulation).
+enum class SphFormulation {
+  density_entropy,   // x = m, evolves A (Hopkins 2012 eq. 14)
+  pressure_energy,   // x = (gamma-1) m u, evolves u (eq. 15-18)
+  pressure_entropy,  // x = m A^(1/gamma), evolves A (eq. 19-22)
+  morris96,          // x = m, evolves A, non-conservative (P_j - P_i)/(rho_i rho_j) gradient
+};
+
+// xtilde of the smoothing-length constraint (SmoothingLengthWeight): "same" = x, "number" = 1.
+enum class SmoothingLengthWeight { same, number };
+
+// Which thermal variable a formulation integrates in time.
+enum class ThermalVariable { entropy, energy };
+
+// ArtViscScheme: per-particle alpha (Morris & Monaghan 1997) or constant alpha (GADGET-2).
+enum class ViscosityScheme { morris_monaghan, constant };
+
+struct ViscosityConfig {
+  ViscosityScheme scheme = ViscosityScheme::morris_monaghan;
+  double alpha = 1.0;       // ArtBulkViscConst: alpha (constant scheme) or alpha_max (M&M97)
+  double alpha_min = 0.05;  // ArtViscAlphaMin
+  // ArtViscDecayTime: tau = decay_factor * h / c, h the kernel support radius (W = 0 at r >= h).
+  double decay_factor = 5.0;
+  bool balsara = true;  // BalsaraSwitch
+};
+
+struct HydroConfig {
+  SphFormulation formulation = SphFormulation::pressure_entropy;
+  SmoothingLengthWeight h_weight = SmoothingLengthWeight::number;
+  bool grad_h_terms = true;  // GradHTerms; false sets f_ij = 1
+  KernelType kernel = KernelType::cubic_spline;
+  double num_ngb = 32.0;             // DesNumNgb
+  double max_ngb_deviation = 1e-6;   // MaxNumNgbDeviation: |N(h) - N_ngb| accepted
+  double gamma = 5.0 / 3.0;          // GammaAdiabatic
+  ViscosityConfig viscosity;
+  double courant_fac = 0.15;  // CourantFac: dt = courant_fac * h / v_sig (h = support radius)
+};
+
+ThermalVariable evolved_variable(SphFormulation f);
+
+// Parameter-file names <-> enums; parse_* throw std::invalid_argument naming the bad value.
+SphFormulation parse_sph_formulation(std::string_view name);
+SmoothingLengthWeight parse_smoothing_length_weight(std::string_view name);
+ViscosityScheme parse_viscosity_scheme(std::string_view name);
+std::string_view formulation_name(SphFormulation f);
+
+}  // namespace psph

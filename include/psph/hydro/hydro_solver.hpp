@@ -1,0 +1,35 @@
+#pragma once
+// The SPH hydrodynamics of Hopkins (2012): one run-time dispatch (make_hydro_solver) to a
+// template instantiation over formulation and kernel; virtual calls per loop, never per pair.
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "psph/core/box.hpp"
+#include "psph/core/particles.hpp"
+#include "psph/hydro/hydro_config.hpp"
+
+namespace psph {
+
+class Octree;
+
+class HydroSolver {
+ public:
+  virtual ~HydroSolver() = default;
+
+  // Density loop (density_loop.hpp) over the active particles: h from the constraint (starting
+  // from p.h), y, ytilde, gradh, density, num_ngb, pressure, sound_speed, div_v, curl_v; weight
+  // for every particle. Reads pos, mass, vel_pred, thermal_pred. Throws RunError if h fails.
+  virtual void density(Particles& p, const Octree& tree, const Box& box,
+                       std::span<const std::uint32_t> active) = 0;
+  // Force loop (force_loop.hpp) over the active particles: acc, dthermal_dt, vsig_max. Needs the
+  // density fields of every neighbour, and the tree's h refreshed (Octree::refresh_h) after
+  // density().
+  virtual void forces(Particles& p, const Octree& tree, const Box& box,
+                      std::span<const std::uint32_t> active) = 0;
+};
+
+// Throws std::invalid_argument for a kernel type that has no implementation.
+std::unique_ptr<HydroSolver> make_hydro_solver(const HydroConfig& cfg);
+
+}  // namespace psph

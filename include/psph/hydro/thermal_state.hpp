@@ -1,0 +1,42 @@
+#pragma once
+// Consistency between the IC/snapshot internal energy u and the evolved thermal variable.
+// The u that the EOM conserves is u_i = P_i dV_i / ((gamma - 1) m_i) with the formulation's own
+// volume dV_i = x_i / y_i (EOM-NOTES.md, traps); for the entropy formulations dV depends on A
+// itself (pressure-entropy: x = m A^(1/gamma)), so converting u to A needs an iteration.
+#include <cstddef>
+#include <functional>
+#include <span>
+
+#include "psph/core/particles.hpp"
+#include "psph/hydro/hydro_config.hpp"
+
+namespace psph {
+
+struct ThermalInitOptions {
+  double tolerance = 1e-10;  // on max_i |ln(u_i(A) / u_i^IC)|
+  int max_iterations = 100;
+  std::size_t anderson_memory = 5;
+};
+
+// Sets the evolved variable and thermal_pred from the IC's p.internal_energy. pressure-energy:
+// thermal_pred = u. Entropy formulations: A_i such that u_i(A) = u_i^IC for every particle,
+// solving ln u_i(A) = ln u_i^IC for z = ln A by the fixed-point map z <- z + ln(u^IC / u(z))
+// (exact in one step for density-entropy, where rho does not depend on A) with Anderson
+// acceleration (pressure-entropy couples A_i to its neighbours' A and, for xtilde = x, to h),
+// from A_i = (gamma - 1) u_i. update_density() must run the density loop on the current
+// thermal_pred (tree, ghosts: the caller's business). With MPI, global_max(x) must return the
+// maximum of x over ranks and global_sum(v) replace v by its sum over ranks (the dot products of
+// the acceleration; without it each rank accelerates its own part, which still converges).
+// Returns the number of density updates; throws RunError for u <= 0 or no convergence.
+int initialize_thermal_state(Particles& p, const HydroConfig& cfg,
+                             const std::function<void()>& update_density,
+                             const std::function<double(double)>& global_max = {},
+                             const std::function<void(std::span<double>)>& global_sum = {},
+                             const ThermalInitOptions& options = {});
+
+// Bookkeeping of the variable that is not evolved, from the density-loop fields (call after
+// density() at a synchronisation point, e.g. before writing a snapshot): entropy formulations
+// set internal_energy = P dV / ((gamma - 1) m); pressure-energy sets entropy = P (dV / m)^gamma.
+void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg);
+
+}  // namespace psph

@@ -1,0 +1,32 @@
+#include "psph/hydro/conserved_totals.hpp"
+
+#include <cmath>
+
+namespace psph {
+
+double consistent_internal_energy(const Particles& p, std::size_t i, double gamma) {
+  const double dV = p.weight[i] / p.y[i];  // Hopkins 2012 eq. 8: dV = x / y
+  return p.pressure[i] * dV / ((gamma - 1.0) * p.mass[i]);
+}
+
+ConservedTotals conserved_totals(const Particles& p, const HydroConfig& cfg) {
+  ConservedTotals t;
+  const double gamma = cfg.gamma;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double m = p.mass[i];
+    const std::array<double, 3> v{p.vel[0][i], p.vel[1][i], p.vel[2][i]};
+    const std::array<double, 3> r{p.pos[0][i], p.pos[1][i], p.pos[2][i]};
+    t.kinetic += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    t.thermal += m * consistent_internal_energy(p, i, gamma);
+    for (int a = 0; a < 3; ++a) t.momentum[a] += m * v[a];
+    t.angular_momentum[0] += m * (r[1] * v[2] - r[2] * v[1]);
+    t.angular_momentum[1] += m * (r[2] * v[0] - r[0] * v[2]);
+    t.angular_momentum[2] += m * (r[0] * v[1] - r[1] * v[0]);
+    const double dV_over_m = p.weight[i] / (p.y[i] * m);
+    t.entropy += m * p.pressure[i] * std::pow(dV_over_m, gamma);  // A = P (dV/m)^gamma
+  }
+  t.total = t.kinetic + t.thermal;
+  return t;
+}
+
+}  // namespace psph

@@ -1,0 +1,61 @@
+#include "psph/hydro/hydro_solver.hpp"
+
+#include <vector>
+
+#include "psph/hydro/density_loop.hpp"
+#include "psph/hydro/force_loop.hpp"
+#include "psph/hydro/formulation.hpp"
+
+namespace psph {
+namespace {
+
+template <class Form, class K>
+class HydroSolverImpl final : public HydroSolver {
+ public:
+  explicit HydroSolverImpl(const HydroConfig& cfg) : cfg_(cfg) {}
+
+  void density(Particles& p, const Octree& tree, const Box& /*box*/,
+               std::span<const std::uint32_t> active) override {
+    density_loop<Form, K>(p, tree, cfg_, active);
+  }
+  void forces(Particles& p, const Octree& tree, const Box& /*box*/,
+              std::span<const std::uint32_t> active) override {
+    force_loop<Form, K>(p, tree, cfg_, active, inputs_);
+  }
+
+ private:
+  HydroConfig cfg_;
+  std::vector<ForceInput> inputs_;  // scratch of the force loop
+};
+
+template <class Volume, PressureGradient G, class K>
+std::unique_ptr<HydroSolver> with_h_weight(const HydroConfig& cfg) {
+  if (cfg.h_weight == SmoothingLengthWeight::same)
+    return std::make_unique<HydroSolverImpl<Formulation<Volume, SameWeight, G>, K>>(cfg);
+  return std::make_unique<HydroSolverImpl<Formulation<Volume, NumberWeight, G>, K>>(cfg);
+}
+
+template <class K>
+std::unique_ptr<HydroSolver> for_kernel(const HydroConfig& cfg) {
+  constexpr auto lagrangian = PressureGradient::lagrangian;
+  switch (cfg.formulation) {
+    case SphFormulation::density_entropy:
+      return with_h_weight<DensityVolume, lagrangian, K>(cfg);
+    case SphFormulation::pressure_energy:
+      return with_h_weight<EnergyVolume, lagrangian, K>(cfg);
+    case SphFormulation::pressure_entropy:
+      return with_h_weight<EntropyVolume, lagrangian, K>(cfg);
+    case SphFormulation::morris96:
+      return with_h_weight<DensityVolume, PressureGradient::morris96, K>(cfg);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<HydroSolver> make_hydro_solver(const HydroConfig& cfg) {
+  return dispatch_kernel(cfg.kernel,
+                         [&](auto kernel) { return for_kernel<decltype(kernel)>(cfg); });
+}
+
+}  // namespace psph

@@ -1,0 +1,134 @@
+#include "psph/hydro/leapfrog.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "psph/core/error.hpp"
+#include "psph/hydro/parallel_threshold.hpp"
+
+namespace psph {
+namespace {
+
+std::vector<double>& evolved_field(Particles& p, ThermalVariable evolved) {
+  return evolved == ThermalVariable::entropy ? p.entropy : p.internal_energy;
+}
+
+std::string_view field_name(ThermalVariable evolved) {
+  return evolved == ThermalVariable::entropy ? "entropy" : "internal energy";
+}
+
+RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_view what,
+                              ThermalVariable evolved, double old_value, double dt) {
+  return RunError(fmt::format(
+      "{}: {} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}) would become {:.6g} (from {:.6g} "
+      "with rate {:.6g} over dt = {:.6g})",
+      what, field_name(evolved), p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i],
+      old_value + p.dthermal_dt[i] * dt, old_value, p.dthermal_dt[i], dt));
+}
+
+// Adds rate * dt to field[i] for i in indices (all particles if indices is empty and n > 0);
+// returns the first position k whose result would be <= 0 (n if none), leaving it unchanged.
+template <class Index>
+std::int64_t advance_thermal(std::vector<double>& field, const std::vector<double>& rate,
+                             std::int64_t n, Index index, double dt) {
+  std::int64_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = index(k);
+    const double next = field[i] + rate[i] * dt;
+    if (next > 0.0) field[i] = next;
+    else bad = std::min(bad, k);
+  }
+  return bad;
+}
+
+}  // namespace
+
+void kick(Particles& p, std::span<const std::uint32_t> active, double dt, ThermalVariable evolved) {
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt;
+  std::vector<double>& thermal = evolved_field(p, evolved);
+  const auto at = [active](std::int64_t k) { return active[k]; };
+  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, dt); bad < n)
+    throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt);
+}
+
+void drift(Particles& p, double dt, const Box& box, ThermalVariable evolved) {
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      p.pos[a][i] = box.into_box(p.pos[a][i] + p.vel[a][i] * dt, a);
+      p.vel_pred[a][i] += p.acc[a][i] * dt;
+    }
+    p.h[i] *= std::exp(p.div_v[i] * dt / 3.0);  // first guess only; the density loop solves h
+  }
+  const auto identity = [](std::int64_t k) { return static_cast<std::uint32_t>(k); };
+  if (const auto bad = advance_thermal(p.thermal_pred, p.dthermal_dt, n, identity, dt); bad < n)
+    throw non_positive_thermal(p, static_cast<std::uint32_t>(bad), "drift (prediction)", evolved,
+                               p.thermal_pred[bad], dt);
+}
+
+void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,
+                           ThermalVariable evolved) {
+  const std::vector<double>& thermal = evolved_field(p, evolved);
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = active[k];
+    for (int a = 0; a < 3; ++a) p.vel_pred[a][i] = p.vel[a][i];
+    p.thermal_pred[i] = thermal[i];
+  }
+}
+
+void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, double dt,
+                  const ViscosityConfig& visc) {
+  if (visc.scheme != ViscosityScheme::morris_monaghan) return;
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = active[k];
+    // Morris & Monaghan (1997) for frozen S, tau: relaxation at rate k = 1/tau + S towards
+    // alpha_eq = (alpha_min / tau + S alpha_max) / k.
+    const double inv_tau = p.sound_speed[i] / (visc.decay_factor * p.h[i]);
+    const double source = std::max(-p.div_v[i], 0.0);
+    const double rate = inv_tau + source;
+    if (!(rate > 0.0)) continue;
+    const double equilibrium = (visc.alpha_min * inv_tau + source * visc.alpha) / rate;
+    p.alpha[i] = equilibrium + (p.alpha[i] - equilibrium) * std::exp(-rate * dt);
+  }
+}
+
+void initialize_alpha(Particles& p, const ViscosityConfig& visc) {
+  const double a = visc.scheme == ViscosityScheme::constant ? visc.alpha : visc.alpha_min;
+  std::fill(p.alpha.begin(), p.alpha.end(), a);
+}
+
+CourantStep courant_timestep(const Particles& p, std::span<const std::uint32_t> active,
+                             double courant_fac) {
+  CourantStep best{std::numeric_limits<double>::infinity(), 0};
+  for (const std::uint32_t i : active) {
+    if (!(p.vsig_max[i] > 0.0)) continue;
+    const double dt = courant_fac * p.h[i] / p.vsig_max[i];
+    if (dt < best.dt) best = {dt, i};
+  }
+  return best;
+}
+
+double limit_timestep(const CourantStep& step, double max_dt, double min_dt, const Particles& p) {
+  const double dt = std::min(step.dt, max_dt);
+  if (dt >= min_dt) return dt;
+  const std::uint32_t i = step.particle;
+  throw RunError(fmt::format(
+      "timestep {:.6g} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}) is below MinSizeTimestep "
+      "{:.6g} (h = {:.6g}, v_sig = {:.6g})",
+      dt, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], min_dt, p.h[i], p.vsig_max[i]));
+}
+
+}  // namespace psph

@@ -1,0 +1,74 @@
+#include "psph/hydro/thermal_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "psph/core/error.hpp"
+#include "psph/hydro/anderson_mixing.hpp"
+#include "psph/hydro/conserved_totals.hpp"
+
+namespace psph {
+namespace {
+
+void require_positive_energy(const Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!(p.internal_energy[i] > 0.0))
+      throw RunError(fmt::format("initial internal energy of particle ID {} is {} (must be > 0)",
+                                 p.id[i], p.internal_energy[i]));
+}
+
+// The residual f_i = ln(u_i^IC / u_i(A)) of the current density fields; returns max_i |f_i|.
+double energy_residual(const Particles& p, double gamma, std::vector<double>& f) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    f[i] = std::log(p.internal_energy[i] / consistent_internal_energy(p, i, gamma));
+    worst = std::max(worst, std::abs(f[i]));
+  }
+  return worst;
+}
+
+}  // namespace
+
+int initialize_thermal_state(Particles& p, const HydroConfig& cfg,
+                             const std::function<void()>& update_density,
+                             const std::function<double(double)>& global_max,
+                             const std::function<void(std::span<double>)>& global_sum,
+                             const ThermalInitOptions& options) {
+  require_positive_energy(p);
+  if (evolved_variable(cfg.formulation) == ThermalVariable::energy) {
+    p.thermal_pred = p.internal_energy;
+    update_density();
+    update_thermal_bookkeeping(p, cfg);
+    return 1;
+  }
+  std::vector<double> z(p.size()), f(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    z[i] = std::log((cfg.gamma - 1.0) * p.internal_energy[i]);
+  AndersonMixing mixing(options.anderson_memory, global_sum);
+  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    for (std::size_t i = 0; i < p.size(); ++i) p.entropy[i] = std::exp(z[i]);
+    p.thermal_pred = p.entropy;
+    update_density();
+    double residual = energy_residual(p, cfg.gamma, f);
+    if (global_max) residual = global_max(residual);
+    if (residual <= options.tolerance) return iteration;
+    mixing.step(z, f);
+  }
+  throw RunError(fmt::format(
+      "converting the initial internal energy to entropy did not converge in {} iterations "
+      "(tolerance {:g} on ln u)", options.max_iterations, options.tolerance));
+}
+
+void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg) {
+  const bool entropy_evolved = evolved_variable(cfg.formulation) == ThermalVariable::entropy;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double u = consistent_internal_energy(p, i, cfg.gamma);
+    if (entropy_evolved) p.internal_energy[i] = u;
+    else p.entropy[i] = p.pressure[i] * std::pow(p.weight[i] / (p.y[i] * p.mass[i]), cfg.gamma);
+  }
+}
+
+}  // namespace psph
