@@ -78,8 +78,9 @@ void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) 
                                  setup_.params->key_location("SphFormulation"),
                                  formulation_name(setup_.hydro.formulation)));
   } else {
-    initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(); },
-                             [&](double x) { return domain_.max(x); });
+    // Every rank holds every particle (replicated data), so the iteration's sums and maxima are
+    // already global: no reductions are passed.
+    initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(); });
   }
   p_.vel_pred = p_.vel;
   density_phase();

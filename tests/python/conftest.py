@@ -40,7 +40,7 @@ def psph_binary():
     """The psph executable under test: $PSPH_BINARY, else build/psph."""
     import os
 
-    path = Path(os.environ.get("PSPH_BINARY", ROOT / "build" / "psph"))
+    path = Path(os.environ.get("PSPH_BINARY", ROOT / "build" / "psph")).resolve()
     if not path.exists():
         pytest.fail(f"psph binary {path} not found: run scripts/build (or set PSPH_BINARY)")
     return path

@@ -3,6 +3,7 @@
 // parameter file; the names accepted by the parse_* functions are the parameter-file values.
 #include <string_view>
 
+#include "psph/core/thermal_variable.hpp"
 #include "psph/kernels/kernel.hpp"
 
 namespace psph {
@@ -18,8 +19,6 @@ enum class SphFormulation {
 // xtilde of the smoothing-length constraint (SmoothingLengthWeight): "same" = x, "number" = 1.
 enum class SmoothingLengthWeight { same, number };
 
-// Which thermal variable a formulation integrates in time.
-enum class ThermalVariable { entropy, energy };
 
 // ArtViscScheme: per-particle alpha (Morris & Monaghan 1997) or constant alpha (GADGET-2).
 enum class ViscosityScheme { morris_monaghan, constant };

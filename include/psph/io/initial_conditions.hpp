@@ -5,7 +5,7 @@
 
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
-#include "psph/hydro/hydro_config.hpp"
+#include "psph/core/thermal_variable.hpp"
 
 namespace psph {
 

@@ -5,7 +5,7 @@
 
 #include "psph/core/box.hpp"
 #include "psph/core/units.hpp"
-#include "psph/hydro/hydro_config.hpp"
+#include "psph/core/thermal_variable.hpp"
 #include "psph/io/snapshot_format.hpp"
 
 namespace psph {
