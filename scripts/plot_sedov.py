@@ -68,6 +68,12 @@ def analytic_profiles(snap, blast, r_kpc, mu, t_ambient):
     return physical(snap, rho, v, u, blast.gamma, mu)
 
 
+def default_bin_width(snap):
+    """0.01 kpc (Hopkins 2012, Fig. 1), or half the mean particle spacing if that is larger."""
+    spacing = (np.prod(snap.box) / snap.n) ** (1.0 / 3.0) * kpc_per_length_unit(snap)
+    return max(0.01, 0.5 * spacing)
+
+
 def plot_sedov(snap, blast, output, bin_width=0.01, mu=1.0, t_ambient=10.0, energy_error=None):
     """Write the three-panel figure (bin_width in kpc); returns the measured shock radius in kpc."""
     r, fields = particle_profiles(snap, blast.gamma, mu)
@@ -103,7 +109,9 @@ def main(argv=None):
     p.add_argument("--gamma", type=float, help="adiabatic index (default: the snapshot's, else 5/3)")
     p.add_argument("--mu", type=float, default=1.0, help="mean molecular weight for T")
     p.add_argument("--t-ambient", type=float, default=10.0, help="ambient temperature [K]")
-    p.add_argument("--bin-width", type=float, default=0.01, help="radial bin width [kpc]")
+    p.add_argument("--bin-width", type=float,
+                   help="radial bin width [kpc] (default: 0.01 kpc as the paper, or half the mean "
+                        "particle spacing when that is larger, so that no bin is empty)")
     args = p.parse_args(argv)
     if args.conservation:
         args.energy_error = energy_error(args.conservation)
@@ -111,11 +119,13 @@ def main(argv=None):
     if snap.time <= 0.0:
         p.error(f"{args.snapshot} is at t = {snap.time}: the similarity solution needs t > 0")
     blast = blast_for(snap, args.energy, choose_gamma(args.gamma, snap))
+    if args.bin_width is None:
+        args.bin_width = default_bin_width(snap)
     measured = plot_sedov(snap, blast, args.output, args.bin_width, args.mu, args.t_ambient,
                           args.energy_error)
     analytic = blast.shock_radius(snap.time) * kpc_per_length_unit(snap)
     print(f"t = {snap.time:.6g}: shock radius measured {measured:.4f} kpc, analytic {analytic:.4f} kpc "
-          f"(bin width {args.bin_width} kpc); wrote {args.output}")
+          f"(bin width {args.bin_width:.3g} kpc); wrote {args.output}")
     return 0
 
 
