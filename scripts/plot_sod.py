@@ -16,36 +16,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from psph_tools.profiles import l1_error  # noqa: E402
 from psph_tools.riemann import sod_tube_exact  # noqa: E402
 from psph_tools.snapshot import choose_gamma, load_snapshot  # noqa: E402
+from psph_tools.sod import WINDOW, sod_fields, sod_metrics  # noqa: E402
 
-WINDOW = (0.5, 1.5)
 NAMES = ("rho", "v_x", "P", "u")
 
 
 def particle_fields(snap, gamma):
-    """x and (rho, v_x, P, u) of every particle; P = (gamma - 1) rho u if the file has none."""
-    if snap.density is None:
-        raise ValueError("the snapshot has no Density dataset (is it an IC file?)")
-    pressure = snap.pressure if snap.pressure is not None else (gamma - 1.0) * snap.density * snap.u
-    return snap.pos[:, 0], (snap.density, snap.vel[:, 0], pressure, snap.u)
+    """x and (rho, v_x, P, u) of every particle."""
+    x, fields = sod_fields(snap, gamma)
+    return x, (*fields, snap.u)
 
 
 def exact_fields(x, t, gamma):
     """Exact (rho, v_x, P, u) at positions x and time t."""
     rho, v, p = sod_tube_exact(x, t, gamma)
     return rho, v, p, p / ((gamma - 1.0) * rho)
-
-
-def sod_l1_errors(snap, gamma, window=WINDOW):
-    """Per-particle L1 errors of rho, v_x, P over window[0] < x < window[1], and the count."""
-    x, fields = particle_fields(snap, gamma)
-    inside = (x > window[0]) & (x < window[1])
-    errors = {name: l1_error(x[inside], values[inside],
-                             lambda xs, k=k: exact_fields(xs, snap.time, gamma)[k])
-              for k, (name, values) in enumerate(zip(NAMES[:3], fields[:3]))}
-    return errors, int(np.count_nonzero(inside))
 
 
 def plot_sod(snap, gamma, output):
@@ -76,9 +63,11 @@ def main(argv=None):
     args = p.parse_args(argv)
     snap = load_snapshot(args.snapshot)
     gamma = choose_gamma(args.gamma, snap)
-    errors, count = sod_l1_errors(snap, gamma)
-    print(f"t = {snap.time:.6g}; L1 errors over {WINDOW[0]} < x < {WINDOW[1]} ({count} particles): "
-          + "  ".join(f"{name} {value:.4e}" for name, value in errors.items()))
+    m = sod_metrics(snap, gamma)
+    print(f"t = {snap.time:.6g}; L1 errors over {WINDOW[0]} < x < {WINDOW[1]} ({m.particles} particles): "
+          f"rho {m.l1_rho:.4e}  v_x {m.l1_vx:.4e}  P {m.l1_p:.4e}")
+    print(f"plateau p* {m.p_star:.5f} (exact {m.p_star_exact:.5f}), u* {m.u_star:.5f} "
+          f"(exact {m.u_star_exact:.5f}); contact pressure blip max|P - p*|/p* = {m.contact_blip:.4f}")
     plot_sod(snap, gamma, args.output)
     print(f"wrote {args.output}")
     return 0

@@ -5,6 +5,7 @@ import pytest
 
 import plot_sedov
 import plot_sod
+from psph_tools.sod import sod_metrics
 from psph_tools.riemann import sod_tube_exact
 from psph_tools.sedov import SedovBlast
 from psph_tools.snapshot import load_snapshot
@@ -21,14 +22,18 @@ def sod_snapshot(path, write_snapshot, t=0.2, density_offset=0.0, n=3000):
     vel = np.zeros((n, 3))
     vel[:, 0] = v
     return write_snapshot(path, t, (2.0, 0.5, 0.5), pos, vel, np.full(n, 1e-4), p / ((GAMMA - 1.0) * rho),
-                          units=(1.0, 1.0, 1.0), Density=rho + density_offset, Pressure=p), pos
+                          units=(1.0, 1.0, 1.0), Density=rho + density_offset, Pressure=p,
+                          SmoothingLength=np.full(n, 0.02)), pos
 
 
 def test_sod_l1_is_zero_for_the_exact_solution(tmp_path, write_snapshot, capsys):
     path, pos = sod_snapshot(tmp_path / "sod.hdf5", write_snapshot)
-    errors, count = plot_sod.sod_l1_errors(load_snapshot(path), GAMMA)
-    assert count == np.count_nonzero((pos[:, 0] > 0.5) & (pos[:, 0] < 1.5))
-    assert errors == {"rho": 0.0, "v_x": 0.0, "P": 0.0}
+    m = sod_metrics(load_snapshot(path), GAMMA, margin=0.02)
+    assert m.particles == np.count_nonzero((pos[:, 0] > 0.5) & (pos[:, 0] < 1.5))
+    assert (m.l1_rho, m.l1_vx, m.l1_p) == (0.0, 0.0, 0.0)
+    # The exact state is constant on the plateau and continuous in P across the contact.
+    assert (m.p_star, m.u_star) == (m.p_star_exact, m.u_star_exact)
+    assert m.contact_blip == 0.0
     assert plot_sod.main([str(path), "-o", str(tmp_path / "sod.png")]) == 0
     assert "L1 errors over 0.5 < x < 1.5" in capsys.readouterr().out
     assert (tmp_path / "sod.png").stat().st_size > 10_000
@@ -37,9 +42,9 @@ def test_sod_l1_is_zero_for_the_exact_solution(tmp_path, write_snapshot, capsys)
 def test_sod_l1_measures_an_offset(tmp_path, write_snapshot):
     # A constant density error c gives L1(rho) = c (float64 roundoff of the sum -> 1e-12).
     path, _ = sod_snapshot(tmp_path / "sod.hdf5", write_snapshot, density_offset=0.01)
-    errors, _ = plot_sod.sod_l1_errors(load_snapshot(path), GAMMA)
-    assert errors["rho"] == pytest.approx(0.01, rel=1e-12)
-    assert errors["v_x"] == 0.0 and errors["P"] == 0.0
+    m = sod_metrics(load_snapshot(path), GAMMA, margin=0.02)
+    assert m.l1_rho == pytest.approx(0.01, rel=1e-12)
+    assert m.l1_vx == 0.0 and m.l1_p == 0.0
 
 
 def sedov_snapshot(path, write_snapshot, n=20000, pc=False):
