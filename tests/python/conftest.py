@@ -46,7 +46,7 @@ def psph_binary():
     return path
 
 
-def _run_psph(workdir, ic, ranks=1, **params):
+def _run_psph(workdir, ic, ranks=1, threads=1, **params):
     """Run psph on `ic` with the given parameters (Key=value) in workdir; returns the output dir.
 
     Raises AssertionError with psph's stderr if the run fails.
@@ -65,13 +65,13 @@ def _run_psph(workdir, ic, ranks=1, **params):
         flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
         flags += ["--oversubscribe"] if ranks > os.cpu_count() else []
         cmd = ["mpirun", *flags, "-np", str(ranks), *cmd]
-    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "1"))
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
     assert result.returncode == 0, f"psph failed ({result.returncode}):\n{result.stderr}"
     return out
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def run_psph():
-    """Factory fixture: run_psph(workdir, ic, ranks=1, **params) -> output directory."""
+    """Factory fixture: run_psph(workdir, ic, ranks=1, threads=1, **params) -> output directory."""
     return _run_psph

@@ -1,0 +1,55 @@
+"""The Sod benchmark of `scripts/bench hydro`: a full psph run of the paper-size Sod tube
+(ics/make_sod.py --size paper: 62,208 particles, cubic spline, 48 neighbours, CourantFac 0.1,
+params/sod.param) to t = 0.2, reporting particle updates per CPU-second.
+
+CPU time is the user + system time of the psph process and all its threads (getrusage of the
+child), so the figure is per core, whatever OMP_NUM_THREADS is; it includes start-up (IC read,
+thermal initialisation), so it is a lower bound for the stepping itself.
+"""
+import argparse
+import re
+import resource
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run(psph, size, formulation, workdir):
+    """Run psph on a fresh Sod IC; returns (particle updates, CPU seconds, wall seconds)."""
+    ic = workdir / "sod_ic.hdf5"
+    subprocess.run([sys.executable, ROOT / "ics" / "make_sod.py", "--size", size, ic], check=True,
+                   stdout=subprocess.DEVNULL)
+    text = (ROOT / "params" / "sod.param").read_text()
+    text = re.sub(r"(?m)^InitCondFile .*$", f"InitCondFile {ic}", text)
+    text = re.sub(r"(?m)^OutputDir .*$", f"OutputDir {workdir / 'out'}", text)
+    text = re.sub(r"(?m)^SphFormulation .*$", f"SphFormulation {formulation}", text)
+    (workdir / "sod.param").write_text(text)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    out = subprocess.run([psph, workdir / "sod.param"], check=True, capture_output=True, text=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    summary = re.search(r"run summary: steps (\d+), particle updates (\d+), wall ([\d.e+-]+) s",
+                        out.stdout)
+    if not summary:
+        raise RuntimeError("psph printed no run summary:\n" + out.stdout[-2000:])
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return int(summary.group(2)), cpu, float(summary.group(3)), int(summary.group(1))
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--psph", default=str(ROOT / "build" / "psph"))
+    p.add_argument("--size", default="paper", choices=("ci", "small", "paper"))
+    p.add_argument("--formulation", default="pressure-entropy")
+    args = p.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        updates, cpu, wall, steps = run(args.psph, args.size, args.formulation, Path(tmp))
+    print(f"sod {args.size} ({args.formulation}): steps {steps}, particle updates {updates}, "
+          f"cpu {cpu:.2f} s, wall {wall:.2f} s, updates per CPU-second {updates / cpu:.4g}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
