@@ -5,7 +5,8 @@ NumPart_Total and NumPart_Total_HighWord uint32[6], MassTable f8[6] (zeros: mass
 Masses dataset), Time, Redshift, BoxSize (f8 scalar for a cube, f8[3] otherwise),
 NumFilesPerSnapshot int32, Flag_Entropy_ICs uint32[6] (0: InternalEnergy holds u),
 Flag_DoublePrecision; datasets Coordinates, Velocities (N, 3 f8), ParticleIDs (uint64, 1..N),
-Masses, InternalEnergy and optionally SmoothingLength (kernel support radius), all f8.
+Masses, InternalEnergy (or, with entropy=True, Entropy: the entropic function A of
+P = A rho^gamma) and optionally SmoothingLength (kernel support radius), all f8.
 """
 
 import os
@@ -47,15 +48,15 @@ def _write_header(group, n, box):
     group.attrs["Flag_DoublePrecision"] = np.int32(1)
 
 
-def _gas_fields(pos, vel, mass, u, h):
-    """Validated float64 arrays keyed by GADGET dataset name."""
+def _gas_fields(pos, vel, mass, u, h, thermal_name="InternalEnergy"):
+    """Validated float64 arrays keyed by GADGET dataset name (u under thermal_name)."""
     pos = np.ascontiguousarray(pos, dtype=np.float64)
     n = pos.shape[0]
     if pos.shape != (n, 3):
         raise ValueError(f"positions must have shape (N, 3), got {pos.shape}")
     fields = {"Coordinates": pos, "Velocities": np.ascontiguousarray(vel, dtype=np.float64),
               "Masses": np.broadcast_to(np.asarray(mass, dtype=np.float64), (n,)),
-              "InternalEnergy": np.broadcast_to(np.asarray(u, dtype=np.float64), (n,))}
+              thermal_name: np.broadcast_to(np.asarray(u, dtype=np.float64), (n,))}
     if h is not None:
         fields["SmoothingLength"] = np.broadcast_to(np.asarray(h, dtype=np.float64), (n,))
     if fields["Velocities"].shape != (n, 3):
@@ -64,28 +65,31 @@ def _gas_fields(pos, vel, mass, u, h):
 
 
 def _check_physical(fields, box):
-    """Reject non-finite values, non-positive masses or h, negative u, positions outside box."""
+    """Reject non-finite values, non-positive masses or h, negative u or A, positions outside box."""
     for name, values in fields.items():
         if not np.all(np.isfinite(values)):
             raise ValueError(f"{name} has non-finite values")
     for name in ("Masses", "SmoothingLength"):
         if name in fields and np.any(fields[name] <= 0.0):
             raise ValueError(f"{name} must be positive")
-    if np.any(fields["InternalEnergy"] < 0.0):
-        raise ValueError("InternalEnergy must be non-negative")
+    for name in ("InternalEnergy", "Entropy"):
+        if name in fields and np.any(fields[name] < 0.0):
+            raise ValueError(f"{name} must be non-negative")
     sides = np.broadcast_to(np.asarray(box, dtype=np.float64), (3,))
     pos = fields["Coordinates"]
     if np.any(pos < 0.0) or np.any(pos >= sides):
         raise ValueError(f"Coordinates must lie in [0, BoxSize) = [0, {sides.tolist()})")
 
 
-def write_ic(path, pos, vel, mass, u, box, h=None):
+def write_ic(path, pos, vel, mass, u, box, h=None, entropy=False):
     """Write a GADGET-HDF5 gas IC file to path (via "<path>.tmp" and an atomic rename).
 
     pos, vel: (N, 3); mass, u, h: (N,) or scalars; box: side length or three side lengths.
+    entropy=True: u holds the entropic function A, written as the Entropy dataset (psph then
+    starts the entropy formulations from A itself; pressure-energy needs u).
     Particle IDs are 1..N in the order given. Returns the number of particles written.
     """
-    fields = _gas_fields(pos, vel, mass, u, h)
+    fields = _gas_fields(pos, vel, mass, u, h, "Entropy" if entropy else "InternalEnergy")
     _check_physical(fields, box)
     n = fields["Coordinates"].shape[0]
     tmp = f"{path}.tmp"

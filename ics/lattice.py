@@ -2,7 +2,12 @@
 
 A lattice is described by its cell counts along x, y, z and the box [lo, hi). Points are placed
 at lo + (i + offset) * spacing, so a lattice tiles periodically with its own box: stacking two
-boxes side by side gives the same spacing across the seam.
+boxes side by side gives the same spacing across the seam. Regions of different number density
+(unequal-mass or multi-phase layouts) are filled with fill_region / cells_for_count, with
+masses from phase_mass; stretch and tile reshape or repeat a periodic block.
+
+Glass-like ICs (a psph settle run with velocity damping, saved and reused) are not provided:
+psph has no damping option yet, so every generator here starts from lattices.
 """
 
 import numpy as np
@@ -76,3 +81,75 @@ def wrap_into_box(points, box):
     sides = np.broadcast_to(np.asarray(box, dtype=float), (3,))
     wrapped = np.mod(points, sides)
     return np.where(wrapped >= sides, 0.0, wrapped)
+
+
+POINTS_PER_CELL = {"cubic": 1, "bcc": 2}
+LATTICES = {"cubic": cubic_lattice, "bcc": bcc_lattice}
+
+
+def cells_for_density(lo, hi, number_density, kind="cubic"):
+    """Cell counts per axis that tile [lo, hi) with cells as close to cubes of the side that
+    gives number_density as rounding to whole cells allows (at least one cell per axis)."""
+    extent = np.asarray(hi, dtype=float) - np.asarray(lo, dtype=float)
+    side = np.cbrt(POINTS_PER_CELL[kind] / float(number_density))
+    return np.maximum(1, np.rint(extent / side)).astype(np.int64)
+
+
+def cells_for_count(lo, hi, count, kind="cubic", max_anisotropy=0.15):
+    """Cell counts per axis, each within 3 of cells_for_density's, whose point count is
+    nearest to count among those with cell sides within max_anisotropy of each other (ties go
+    to the more isotropic cells). Used to match a number-density ratio between two regions."""
+    extent = np.asarray(hi, dtype=float) - np.asarray(lo, dtype=float)
+    nominal = cells_for_density(lo, hi, count / np.prod(extent), kind)
+    best = None
+    for delta in np.ndindex(7, 7, 7):
+        cells = nominal + np.asarray(delta) - 3
+        if np.any(cells < 1):
+            continue
+        sides = extent / cells
+        anisotropy = sides.max() / sides.min() - 1.0
+        if anisotropy > max_anisotropy:
+            continue
+        key = (abs(POINTS_PER_CELL[kind] * np.prod(cells) - count), anisotropy)
+        if best is None or key < best[0]:
+            best = (key, cells)
+    return nominal if best is None else best[1]
+
+
+def fill_region(lo, hi, number_density, kind="cubic", perturbation=0.0, rng=None, count=None):
+    """A cubic or BCC lattice filling [lo, hi) at about number_density (cells_for_density), or
+    with about count points (cells_for_count) when count is given; the realised density is
+    len(points) / volume. Tiles periodically with [lo, hi)."""
+    cells = (cells_for_density(lo, hi, number_density, kind) if count is None
+             else cells_for_count(lo, hi, count, kind))
+    return LATTICES[kind](cells, lo, hi, perturbation, rng)
+
+
+def phase_mass(density, lo, hi, count):
+    """Particle mass that gives count equal-mass particles in [lo, hi) the mean density."""
+    return float(density) * float(np.prod(np.asarray(hi, float) - np.asarray(lo, float))) / count
+
+
+def stretch(points, origin, factors):
+    """Scale coordinates about origin by factors per axis: origin + (points - origin) * factors.
+
+    Stretching a lattice by f along one axis divides its number density by f."""
+    origin = np.asarray(origin, dtype=float)
+    return origin + (np.asarray(points, dtype=float) - origin) * np.broadcast_to(factors, (3,))
+
+
+def tile(points, cell_box, repeats):
+    """Copies of points (a periodic block of side lengths cell_box, starting at 0) shifted by
+    whole blocks: repeats = (n_x, n_y, n_z) copies per axis, in a box of repeats * cell_box."""
+    repeats = np.broadcast_to(np.asarray(repeats, dtype=np.int64), (3,))
+    if np.any(repeats < 1):
+        raise ValueError(f"tile repeats must be >= 1, got {repeats.tolist()}")
+    grid = np.meshgrid(*[np.arange(r) for r in repeats], indexing="ij")
+    shifts = np.stack([g.ravel() for g in grid], axis=1) * np.broadcast_to(cell_box, (3,))
+    return (np.asarray(points, float)[None, :, :] + shifts[:, None, :]).reshape(-1, 3)
+
+
+def inside_sphere(points, centre, radius):
+    """Mask of the points with |p - centre| < radius."""
+    d = np.asarray(points, dtype=float) - np.asarray(centre, dtype=float)
+    return np.einsum("ij,ij->i", d, d) < radius * radius

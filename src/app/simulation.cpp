@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
 
 #include "psph/core/error.hpp"
+#include "psph/hydro/energy_injection.hpp"
 #include "psph/hydro/leapfrog.hpp"
 #include "psph/hydro/thermal_state.hpp"
 #include "psph/io/snapshot_writer.hpp"
@@ -21,12 +23,15 @@ constexpr long reorder_interval = 16;
 }  // namespace
 
 Simulation::Simulation(const RunSetup& setup, InitialConditions ic, const Domain& domain)
-    : setup_(setup), domain_(domain), p_(std::move(ic.particles)),
-      hydro_(make_hydro_solver(setup.hydro)), time_(setup.time_begin),
-      next_snapshot_time_(setup.time_begin) {
+    : setup_(setup), domain_(domain),
+      p_(std::move(ic.particles)),
+      stepper_(timestep_config_from_params(*setup.params, setup.max_dt, setup.min_dt), setup.hydro,
+               setup.box, p_.size()),
+      hydro_(make_hydro_solver(setup.hydro)),
+      time_(setup.time_begin), next_snapshot_time_(setup.time_begin) {
   all_.resize(p_.size());
   std::iota(all_.begin(), all_.end(), 0u);
-  owned_ = domain_.owned_subset(all_, p_.size());
+  owned_all_ = domain_.owned_subset(all_, p_.size());
   prepare(ic.has_smoothing_length, ic.thermal);
 }
 
@@ -35,31 +40,26 @@ void Simulation::build_tree(bool reorder) {
     tree_.build(p_.pos, p_.h, p_.mass, setup_.box);
     if (reorder) {
       p_.permute(tree_.order());
+      stepper_.permute(tree_.order());
       tree_.relabel_in_tree_order();
     }
   });
 }
 
-void Simulation::density_phase() {
+void Simulation::density_phase(const std::vector<std::uint32_t>& owned) {
   timers_.time("density", [&] {
-    domain_.collectively([&] { hydro_->density(p_, tree_, setup_.box, owned_); });
+    domain_.collectively([&] { hydro_->density(p_, tree_, setup_.box, owned); });
     domain_.share(p_.size(), {&p_.h, &p_.weight, &p_.y, &p_.ytilde, &p_.gradh, &p_.density,
                               &p_.num_ngb, &p_.pressure, &p_.sound_speed, &p_.div_v, &p_.curl_v});
     tree_.refresh_h(p_.h);
   });
 }
 
-void Simulation::force_phase() {
+void Simulation::force_phase(const std::vector<std::uint32_t>& owned) {
   timers_.time("force", [&] {
-    domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned_); });
+    domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned); });
     domain_.share(p_.size(), {&p_.acc[0], &p_.acc[1], &p_.acc[2], &p_.dthermal_dt, &p_.vsig_max});
   });
-}
-
-void Simulation::compute_hydro() {
-  build_tree(step_ % reorder_interval == 0);
-  density_phase();
-  force_phase();
 }
 
 void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) {
@@ -80,18 +80,72 @@ void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) 
   } else {
     // Every rank holds every particle (replicated data), so the iteration's sums and maxima are
     // already global: no reductions are passed.
-    initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(); });
+    initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(owned_all_); });
   }
   p_.vel_pred = p_.vel;
-  density_phase();
-  force_phase();
+  inject_energy();
+  density_phase(owned_all_);
+  force_phase(owned_all_);
 }
 
-double Simulation::next_timestep() const {
-  const CourantStep courant = courant_timestep(p_, all_, setup_.hydro.courant_fac);
-  double dt = limit_timestep(courant, setup_.max_dt, setup_.min_dt, p_);
-  const double next_stop = std::min(next_snapshot_time_, setup_.time_max);
-  return std::min(dt, next_stop - time_);
+// InjectionEnergy into the InjectionParticles nearest InjectionCentre (hydro/energy_injection.hpp).
+void Simulation::inject_energy() {
+  const params::ParamSet& params = *setup_.params;
+  Injection inj;
+  inj.energy = params.real("InjectionEnergy");
+  if (inj.energy == 0.0) return;
+  inj.count = static_cast<std::size_t>(params.integer("InjectionParticles"));
+  inj.shape = parse_injection_shape(params.text("InjectionShape"));
+  for (int a = 0; a < 3; ++a) inj.centre[a] = 0.5 * setup_.box.size[a];
+  if (params.has("InjectionCentre")) {
+    const std::vector<double> c = params.reals("InjectionCentre");
+    for (int a = 0; a < 3; ++a) inj.centre[a] = c[c.size() == 1 ? 0 : a];
+  }
+  density_phase(owned_all_);  // the fields of the state before the injection
+  const InjectionResult r =
+      psph::inject_energy(p_, setup_.hydro, setup_.box, inj, [&] { density_phase(owned_all_); });
+  if (domain_.is_root())
+    fmt::print("energy injection: {:.9g} into {} particles ({}) around ({:.6g}, {:.6g}, {:.6g}): "
+               "entropy scale {:.9g}, relative energy error {:.3e} after {} density updates\n",
+               inj.energy, inj.count, params.text("InjectionShape"), inj.centre[0], inj.centre[1],
+               inj.centre[2], r.lambda, r.relative_error, r.density_updates);
+}
+
+// Density and forces of the active particles (this rank's part of them), shared to all ranks.
+void Simulation::compute_hydro(const std::vector<std::uint32_t>& active) {
+  const std::vector<std::uint32_t> owned = domain_.owned_subset(active, p_.size());
+  density_phase(owned);
+  force_phase(owned);
+}
+
+// New steps (bins, limiter, opening kicks) of the particles active now, on every rank alike.
+void Simulation::start_steps(const std::vector<std::uint32_t>& active) {
+  timers_.time("timestep", [&] { stepper_.start_steps(p_, tree_, active); });
+}
+
+// One output interval: every particle starts a step at its beginning and is synchronised at its
+// end, where the density fields are recomputed for the kicked state and a snapshot is written.
+void Simulation::run_segment() {
+  using clock = std::chrono::steady_clock;
+  stepper_.begin_segment(time_, std::min(next_snapshot_time_, setup_.time_max));
+  start_steps(all_);
+  while (!stepper_.segment_done()) {
+    const auto step_start = clock::now();
+    double dt = 0.0;
+    timers_.time("drift", [&] { dt = stepper_.drift_to_next(p_, *hydro_); });
+    time_ = stepper_.time();
+    build_tree(step_ % reorder_interval == 0);
+    const std::vector<std::uint32_t> active = stepper_.active();
+    compute_hydro(active);
+    // (the per-step check of the active particles' state goes here)
+    timers_.time("kick", [&] { stepper_.finish_steps(p_, *hydro_, active); });
+    ++step_;
+    particle_updates_ += static_cast<long long>(active.size());
+    if (stepper_.segment_done()) density_phase(owned_all_);
+    log_step(dt, std::chrono::duration<double>(clock::now() - step_start).count(), active.size());
+    if (!stepper_.segment_done()) start_steps(active);
+  }
+  write_snapshot();
 }
 
 void Simulation::write_snapshot() {
@@ -122,14 +176,14 @@ void Simulation::write_snapshot() {
                             : setup_.time_max;
 }
 
-void Simulation::log_step(double dt, double step_wall) {
+void Simulation::log_step(double dt, double step_wall, std::size_t active) {
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
   update_thermal_bookkeeping(p_, setup_.hydro);
   log_->append(step_, time_, dt, conserved_totals(p_, setup_.hydro));
   if (step_ > 0)
     fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
-               all_.size(), step_wall);
+               active, step_wall);
   std::fflush(stdout);
 }
 
@@ -137,19 +191,8 @@ void Simulation::run() {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   write_snapshot();
-  log_step(0.0, 0.0);
-  while (time_ < setup_.time_max) {
-    const auto step_start = clock::now();
-    const double dt = next_timestep();
-    const double stop = std::min(next_snapshot_time_, setup_.time_max);
-    kdk_step(p_, setup_.box, setup_.hydro, all_, dt, [&] { compute_hydro(); });
-    // Land exactly on an output time when the step was clamped to reach it.
-    time_ = time_ + dt >= stop ? stop : time_ + dt;
-    ++step_;
-    particle_updates_ += static_cast<long long>(all_.size());
-    log_step(dt, std::chrono::duration<double>(clock::now() - step_start).count());
-    if (time_ >= stop) write_snapshot();
-  }
+  log_step(0.0, 0.0, 0);
+  while (time_ < setup_.time_max) run_segment();
   const double wall = std::chrono::duration<double>(clock::now() - start).count();
   if (!domain_.is_root()) return;
   fmt::print("run summary: steps {}, particle updates {}, wall {:.3f} s, updates per second {:.4g}\n",

@@ -14,7 +14,7 @@ ConservedTotals conserved_totals(const Particles& p, const HydroConfig& cfg) {
   const double gamma = cfg.gamma;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double m = p.mass[i];
-    const std::array<double, 3> v{p.vel[0][i], p.vel[1][i], p.vel[2][i]};
+    const std::array<double, 3> v{p.vel_pred[0][i], p.vel_pred[1][i], p.vel_pred[2][i]};
     const std::array<double, 3> r{p.pos[0][i], p.pos[1][i], p.pos[2][i]};
     t.kinetic += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     t.thermal += m * consistent_internal_energy(p, i, gamma);

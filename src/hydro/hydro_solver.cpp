@@ -5,6 +5,7 @@
 #include "psph/hydro/density_loop.hpp"
 #include "psph/hydro/force_loop.hpp"
 #include "psph/hydro/formulation.hpp"
+#include "psph/hydro/kernel_sum_prediction.hpp"
 
 namespace psph {
 namespace {
@@ -21,6 +22,9 @@ class HydroSolverImpl final : public HydroSolver {
   void forces(Particles& p, const Octree& tree, const Box& /*box*/,
               std::span<const std::uint32_t> active) override {
     force_loop<Form, K>(p, tree, cfg_, active, inputs_);
+  }
+  void predict(Particles& p, std::span<const std::uint32_t> which, double dt) override {
+    predict_kernel_sums<Form>(p, which, dt, cfg_);
   }
 
  private:

@@ -30,33 +30,65 @@ RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_v
       old_value + p.dthermal_dt[i] * dt, old_value, p.dthermal_dt[i], dt));
 }
 
-// Adds rate * dt to field[i] for i in indices (all particles if indices is empty and n > 0);
-// returns the first position k whose result would be <= 0 (n if none), leaving it unchanged.
-template <class Index>
+// Adds rate[i] * dt_of(k) to field[i] for i = index(k), k < n; returns the first position k
+// whose result would be <= 0 (n if none), leaving it unchanged.
+template <class Index, class StepOf>
 std::int64_t advance_thermal(std::vector<double>& field, const std::vector<double>& rate,
-                             std::int64_t n, Index index, double dt) {
+                             std::int64_t n, Index index, StepOf dt_of) {
   std::int64_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = index(k);
-    const double next = field[i] + rate[i] * dt;
+    const double next = field[i] + rate[i] * dt_of(k);
     if (next > 0.0) field[i] = next;
     else bad = std::min(bad, k);
   }
   return bad;
 }
 
-}  // namespace
-
-void kick(Particles& p, std::span<const std::uint32_t> active, double dt, ThermalVariable evolved) {
+// kick() with the step of active[k] given by dt_of(k).
+template <class StepOf>
+void kick_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of,
+               ThermalVariable evolved) {
   const auto n = static_cast<std::int64_t>(active.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k)
-    for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt;
+    for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt_of(k);
   std::vector<double>& thermal = evolved_field(p, evolved);
   const auto at = [active](std::int64_t k) { return active[k]; };
-  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, dt); bad < n)
-    throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt);
+  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, dt_of); bad < n)
+    throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt_of(bad));
+}
+
+// evolve_alpha() with the step of active[k] given by dt_of(k).
+template <class StepOf>
+void evolve_alpha_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of,
+                       const ViscosityConfig& visc) {
+  if (visc.scheme != ViscosityScheme::morris_monaghan) return;
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = active[k];
+    // Morris & Monaghan (1997) for frozen S, tau: relaxation at rate k = 1/tau + S towards
+    // alpha_eq = (alpha_min / tau + S alpha_max) / k.
+    const double inv_tau = p.sound_speed[i] / (visc.decay_factor * p.h[i]);
+    const double source = std::max(-p.div_v[i], 0.0);
+    const double rate = inv_tau + source;
+    if (!(rate > 0.0)) continue;
+    const double equilibrium = (visc.alpha_min * inv_tau + source * visc.alpha) / rate;
+    p.alpha[i] = equilibrium + (p.alpha[i] - equilibrium) * std::exp(-rate * dt_of(k));
+  }
+}
+
+}  // namespace
+
+void kick(Particles& p, std::span<const std::uint32_t> active, double dt, ThermalVariable evolved) {
+  kick_each(p, active, [dt](std::int64_t) { return dt; }, evolved);
+}
+
+void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
+          ThermalVariable evolved) {
+  kick_each(p, active, [dt](std::int64_t k) { return dt[k]; }, evolved);
 }
 
 void drift(Particles& p, double dt, const Box& box, ThermalVariable evolved) {
@@ -67,10 +99,12 @@ void drift(Particles& p, double dt, const Box& box, ThermalVariable evolved) {
       p.pos[a][i] = box.into_box(p.pos[a][i] + p.vel[a][i] * dt, a);
       p.vel_pred[a][i] += p.acc[a][i] * dt;
     }
-    p.h[i] *= std::exp(p.div_v[i] * dt / 3.0);  // first guess only; the density loop solves h
+    // h ~ rho^(-1/3): the prediction for inactive particles, the first guess of the h solve
+    p.h[i] *= std::exp(p.div_v[i] * dt / 3.0);
   }
   const auto identity = [](std::int64_t k) { return static_cast<std::uint32_t>(k); };
-  if (const auto bad = advance_thermal(p.thermal_pred, p.dthermal_dt, n, identity, dt); bad < n)
+  const auto step = [dt](std::int64_t) { return dt; };
+  if (const auto bad = advance_thermal(p.thermal_pred, p.dthermal_dt, n, identity, step); bad < n)
     throw non_positive_thermal(p, static_cast<std::uint32_t>(bad), "drift (prediction)", evolved,
                                p.thermal_pred[bad], dt);
 }
@@ -89,24 +123,16 @@ void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,
 
 void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, double dt,
                   const ViscosityConfig& visc) {
-  if (visc.scheme != ViscosityScheme::morris_monaghan) return;
-  const auto n = static_cast<std::int64_t>(active.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = active[k];
-    // Morris & Monaghan (1997) for frozen S, tau: relaxation at rate k = 1/tau + S towards
-    // alpha_eq = (alpha_min / tau + S alpha_max) / k.
-    const double inv_tau = p.sound_speed[i] / (visc.decay_factor * p.h[i]);
-    const double source = std::max(-p.div_v[i], 0.0);
-    const double rate = inv_tau + source;
-    if (!(rate > 0.0)) continue;
-    const double equilibrium = (visc.alpha_min * inv_tau + source * visc.alpha) / rate;
-    p.alpha[i] = equilibrium + (p.alpha[i] - equilibrium) * std::exp(-rate * dt);
-  }
+  evolve_alpha_each(p, active, [dt](std::int64_t) { return dt; }, visc);
+}
+
+void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
+                  const ViscosityConfig& visc) {
+  evolve_alpha_each(p, active, [dt](std::int64_t k) { return dt[k]; }, visc);
 }
 
 void initialize_alpha(Particles& p, const ViscosityConfig& visc) {
-  const double a = visc.scheme == ViscosityScheme::constant ? visc.alpha : visc.alpha_min;
+  const double a = visc.alpha;  // alpha (constant scheme) or alpha_max (Morris & Monaghan)
   std::fill(p.alpha.begin(), p.alpha.end(), a);
 }
 

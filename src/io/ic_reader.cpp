@@ -6,6 +6,7 @@
 #include <initializer_list>
 
 #include "psph/core/error.hpp"
+#include "psph/io/gadget_binary.hpp"
 #include "psph/io/hdf5_handle.hpp"
 #include "psph/io/hdf5_read.hpp"
 #include "psph/io/ic_header.hpp"
@@ -29,10 +30,18 @@ std::string resolve_path(const std::string& path) {
   throw InputError(path + ": no such file" + (has_suffix ? "" : " (nor " + path + ".hdf5)"));
 }
 
+// The GADGET binary layout of a regular file without the HDF5 signature, judged by its first
+// record marker; nullopt for HDF5 files, directories and anything else.
+std::optional<GadgetBinaryLayout> binary_layout(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec) || H5Fis_hdf5(file.c_str()) > 0) return std::nullopt;
+  return detect_gadget_binary(file);
+}
+
 h5::File open_file(const std::string& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec) || H5Fis_hdf5(file.c_str()) <= 0)
-    throw InputError(file + ": not an HDF5 file");
+    throw InputError(file + ": not an HDF5 file, nor a GADGET binary file (format 1 or 2)");
   h5::File handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!handle.valid()) throw InputError(file + ": cannot open" + h5::error_detail());
   return handle;
@@ -146,8 +155,10 @@ void read_gas(const h5::Location& root, const IcHeader& header, InitialCondition
 
 InitialConditions read_initial_conditions(const std::string& path) {
   const h5::QuietErrors quiet;
+  const std::string resolved = resolve_path(path);
+  if (const auto layout = binary_layout(resolved)) return read_gadget_binary(resolved, *layout);
   InitialConditions ic;
-  ic.file = resolve_path(path);
+  ic.file = resolved;
   const h5::File file = open_file(ic.file);
   const h5::Location root{file.get(), ic.file, "/"};
   const IcHeader header = read_ic_header(root);

@@ -113,6 +113,42 @@ void append_output(std::vector<Spec>& t) {
                       "pynbody, swiftsimio); see docs/snapshot-format.md."});
 }
 
+void append_timesteps(std::vector<Spec>& t) {
+  t.push_back({.name = "IndividualTimesteps", .type = Type::flag, .unit = "",
+               .presence = default_value("1"),
+               .doc = "1: hierarchical power-of-two time bins per particle; 0: every particle "
+                      "takes the smallest step (global step)."});
+  t.push_back({.name = "ErrTolIntAccuracy", .type = Type::real, .unit = "",
+               .presence = default_value("0.025"), .min = above(0.0),
+               .doc = "eta of the acceleration criterion dt = sqrt(2 eta h / a), a the "
+                      "acceleration magnitude and h the kernel support radius."});
+  t.push_back({.name = "TimestepLimiter", .type = Type::flag, .unit = "",
+               .presence = default_value("1"),
+               .doc = "1: Durier & Dalla Vecchia (2012) limiter: steps within "
+                      "TimestepLimiterFactor of every neighbour's, slow neighbours woken."});
+  t.push_back({.name = "TimestepLimiterFactor", .type = Type::real, .unit = "",
+               .presence = default_value("4"), .min = at_least(2.0),
+               .doc = "Largest ratio of a particle's step to a neighbour's (rounded down to a "
+                      "power of two)."});
+}
+
+void append_injection(std::vector<Spec>& t) {
+  t.push_back({.name = "InjectionEnergy", .type = Type::real, .unit = "internal energy",
+               .presence = default_value("0"), .min = at_least(0.0),
+               .doc = "Energy added at TimeBegin to the InjectionParticles particles nearest "
+                      "InjectionCentre (0: none)."});
+  t.push_back({.name = "InjectionCentre", .type = Type::real_list, .unit = "internal length",
+               .presence = optional("the box centre"),
+               .doc = "Point around which the energy is injected: x y z (one value: all three)."});
+  t.push_back({.name = "InjectionParticles", .type = Type::integer, .unit = "",
+               .presence = default_value("64"), .min = at_least(1.0),
+               .doc = "Number of particles nearest InjectionCentre that share InjectionEnergy."});
+  t.push_back({.name = "InjectionShape", .type = Type::choice, .unit = "",
+               .presence = default_value("tophat"), .choices = {"tophat", "kernel"},
+               .doc = "Shares of the energy: equal (tophat) or by the kernel weight W(r, H), H "
+                      "the distance of the first particle beyond them (kernel)."});
+}
+
 std::vector<Spec> build_registry() {
   std::vector<Spec> table;
   append_run_control(table);
@@ -120,6 +156,8 @@ std::vector<Spec> build_registry() {
   append_sph(table);
   append_viscosity(table);
   append_output(table);
+  append_timesteps(table);
+  append_injection(table);
   return table;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// One run: the particles, the tree, the hydro solver and the clock, advanced by a flat pipeline
-// of named, timed phases (tree -> density -> force -> kick/drift), with the domain layer sharing
-// explicitly named fields between phases.
+// One run: the particles, their steps on the integer timeline, the tree, the hydro solver and
+// the clock, advanced by a flat pipeline of named, timed phases (drift -> tree -> density ->
+// force -> kick -> timestep), with the domain layer sharing explicitly named fields between
+// phases. Each output interval is one timeline segment (timestep/timeline.hpp) at whose end every
+// particle is synchronised.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "psph/core/phase_timers.hpp"
 #include "psph/domain/domain.hpp"
 #include "psph/hydro/hydro_solver.hpp"
+#include "psph/timestep/hierarchical_stepper.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {
@@ -19,29 +22,33 @@ namespace psph {
 class Simulation {
  public:
   Simulation(const RunSetup& setup, InitialConditions ic, const Domain& domain);
-  // Prepares the state (h, thermal variable, first forces), writes snapshot 000, then steps to
-  // TimeMax writing snapshots every TimeBetSnapshot and a conservation row every step.
+  // Prepares the state (h, thermal variable, energy injection, first forces), writes snapshot
+  // 000, then steps to TimeMax writing snapshots every TimeBetSnapshot and a conservation row at
+  // every synchronisation point of the timeline.
   void run();
 
  private:
   void prepare(bool has_smoothing_length, ThermalVariable ic_thermal);
+  void inject_energy();
   void build_tree(bool reorder);
-  void density_phase();
-  void force_phase();
-  void compute_hydro();
-  double next_timestep() const;
+  void density_phase(const std::vector<std::uint32_t>& owned);
+  void force_phase(const std::vector<std::uint32_t>& owned);
+  void run_segment();
+  void compute_hydro(const std::vector<std::uint32_t>& active);
+  void start_steps(const std::vector<std::uint32_t>& active);
   void write_snapshot();
-  void log_step(double dt, double step_wall);
+  void log_step(double dt, double step_wall, std::size_t active);
 
   const RunSetup& setup_;
   const Domain& domain_;
   Particles p_;
+  HierarchicalStepper stepper_;
   Octree tree_;
   std::unique_ptr<HydroSolver> hydro_;
   PhaseTimers timers_;
   std::unique_ptr<ConservationLog> log_;  // root rank only
-  std::vector<std::uint32_t> all_;        // 0..N-1: every particle is active (global step)
-  std::vector<std::uint32_t> owned_;      // the part of all_ this rank updates
+  std::vector<std::uint32_t> all_;        // 0..N-1
+  std::vector<std::uint32_t> owned_all_;  // the part of all_ this rank updates
   double time_ = 0.0;
   long step_ = 0;
   int snapshot_number_ = 0;

@@ -19,8 +19,10 @@ struct ConservedTotals {
   double entropy = 0.0;
 };
 
-// Local sums over this rank's particles (the caller reduces over ranks). Uses vel and the
-// density-loop fields (pressure, weight, y): call at a synchronisation point, after density().
+// Local sums over this rank's particles (the caller reduces over ranks) of the state at the
+// current drift time: the predicted velocity vel_pred (= vel at a synchronisation point) and the
+// density-loop fields (pressure, weight, y), which must describe thermal_pred: after density()
+// or HydroSolver::predict().
 ConservedTotals conserved_totals(const Particles& p, const HydroConfig& cfg);
 
 // The specific internal energy the EOM conserves, u_i = P_i dV_i / ((gamma - 1) m_i).

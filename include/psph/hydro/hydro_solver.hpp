@@ -27,6 +27,10 @@ class HydroSolver {
   // density().
   virtual void forces(Particles& p, const Octree& tree, const Box& box,
                       std::span<const std::uint32_t> active) = 0;
+  // Carries the density fields of the particles `which` over a drift of dt, or with dt = 0
+  // re-expresses them for a kicked thermal variable (kernel_sum_prediction.hpp). Call after
+  // drift() has predicted thermal_pred.
+  virtual void predict(Particles& p, std::span<const std::uint32_t> which, double dt) = 0;
 };
 
 // Throws std::invalid_argument for a kernel type that has no implementation.

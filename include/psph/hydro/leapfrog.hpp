@@ -19,10 +19,14 @@ namespace psph {
 // v += acc dt and thermal += dthermal_dt dt for the active particles. Throws RunError (naming the
 // particle) if the thermal variable would become <= 0: energy is never changed silently.
 void kick(Particles& p, std::span<const std::uint32_t> active, double dt, ThermalVariable evolved);
+// The same with a step per particle: dt[k] for active[k] (hierarchical timesteps).
+void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
+          ThermalVariable evolved);
 
 // Every particle: pos += vel dt (wrapped into a periodic box), vel_pred += acc dt,
-// thermal_pred += dthermal_dt dt, and h scaled by exp(div_v dt / 3) as the next first guess
-// (h ~ rho^(-1/3)). Throws RunError if a predicted thermal variable becomes <= 0.
+// thermal_pred += dthermal_dt dt, and h scaled by exp(div_v dt / 3) (h ~ rho^(-1/3)): the
+// prediction for inactive particles and the first guess of the h solve. Throws RunError if a
+// predicted thermal variable becomes <= 0.
 void drift(Particles& p, double dt, const Box& box, ThermalVariable evolved);
 
 // vel_pred = vel and thermal_pred = the evolved variable, for the active particles.
@@ -35,8 +39,16 @@ void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,
 // div v, h, c (unconditionally stable). No-op for the constant scheme.
 void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, double dt,
                   const ViscosityConfig& visc);
+// The same with a step per particle: dt[k] for active[k].
+void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
+                  const ViscosityConfig& visc);
 
-// Initial alpha: alpha (constant scheme) or alpha_min (Morris-Monaghan), for every particle.
+// Initial alpha: ArtBulkViscConst, i.e. alpha (constant scheme) or alpha_max (Morris-Monaghan),
+// for every particle. The Morris-Monaghan source max(-div v, 0) (alpha_max - alpha) only builds
+// alpha while a particle is being compressed, which in a strong shock is too late: starting at
+// alpha_min, cold gas ahead of a blast meets the shock with alpha ~ 0.05 and is penetrated
+// (Sedov, 32^3: particles at 40 km/s ahead of a 23 km/s shock). Starting at alpha_max, alpha
+// relaxes to alpha_min on the decay time tau = ArtViscDecayTime h / c wherever the flow is smooth.
 void initialize_alpha(Particles& p, const ViscosityConfig& visc);
 
 // Courant step dt_i = courant_fac h_i / vsig_max_i, with h_i the kernel support radius (GADGET's

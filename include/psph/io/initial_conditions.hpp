@@ -9,7 +9,8 @@
 
 namespace psph {
 
-// Gas particles read from a GADGET- or SWIFT-style HDF5 IC file, with what the header says.
+// Gas particles read from a GADGET- or SWIFT-style HDF5 IC file or a GADGET binary IC file,
+// with what the header says.
 struct InitialConditions {
   std::string file;      // the file actually read (path, or path + ".hdf5")
   Particles particles;   // id, pos, vel, mass, h and the thermal variable; other fields 0
@@ -19,7 +20,9 @@ struct InitialConditions {
   std::optional<double> time;                     // Header Time
 };
 
-// Reads path, or path + ".hdf5" when path itself does not exist. The thermal variable is u for
+// Reads path, or path + ".hdf5" when path itself does not exist. A file without the HDF5
+// signature whose first record marker is that of a GADGET binary file (format 1 or 2) is read
+// by read_gadget_binary (gadget_binary.hpp). For HDF5, the thermal variable is u for
 // an InternalEnergy(ies) dataset, A for Entropy(ies), and A for InternalEnergy when Header
 // Flag_Entropy_ICs (scalar or per type) is non-zero, as in GADGET; InternalEnergy wins when
 // both are present. Masses come from Masses, else from Header MassTable[0] when non-zero.

@@ -1,0 +1,178 @@
+"""Kelvin-Helmholtz initial conditions of Hopkins (2012), section 4.3: the Wengen setup
+(Agertz et al. 2007) and the variants of the paper's Fig. 5 and Fig. 6.
+
+Wengen setup: a periodic box of 256 x 256 x 16 kpc (here [0, L) on each axis; the paper centres
+it on the origin). The dense phase (rho_1, T_1, v_x = v_1 = -40 km/s) fills the central half
+64 <= y < 192 kpc, the light phase (rho_2 = rho_1 / 2, T_2 = 2 T_1, v_x = v_2 = +40 km/s) the
+rest, at one pressure, with T chosen so that c_s,2 = 8 |v_2|. (The transcription's "|y| < 4"
+is the central half of the box, |y| < 64 kpc, of the Wengen files.) The instability is seeded
+by v_y = dv_y sin(2 pi x / lambda) exp(-2 pi d / lambda), d the distance to the nearest
+interface, dv_y = 4 km/s, lambda = 128 kpc: the seed decays away from the interfaces as the
+linear eigenmode does, and has the same sign at both interfaces (by the y-mirror symmetry of
+the layers the two then grow in phase).
+
+Particles sit on lattices of equal mass: the dense phase on a BCC lattice and the light phase on
+a cubic lattice of the same cell (exactly half the number density). The paper's run has ~10^6
+particles. rho_2 = 1e-4 (1e6 Msun kpc^-3) sets only the mass scale: without gravity or cooling
+the flow is unchanged by rho -> a rho at fixed sound speed. gamma = 5/3.
+
+Fig. 5 variant ("fig5"): particle number, density, sound speed, pressure, shear velocity and
+perturbation amplitude multiplied by 0.5, 2, 2, 8, 0.5, 0.5. Fig. 6 variant ("fig6"): density
+contrast 20 instead of 2 (the light phase as in the Wengen setup, rho_1 = 20 rho_2, T_1 =
+T_2 / 20) and dense particles 4 times as massive as light ones (number density ratio 5): the
+lattice cells are rounded to whole cells per region and the masses set so each phase has its
+density exactly; the actual mass ratio is printed (4 to within the rounding).
+
+The thermal state is written as the entropic function A = P / rho^gamma of each phase (the
+Entropy dataset), so that psph's entropy formulations start from the sharp two-phase A rather
+than from A computed with a kernel-smoothed density at the interface; --thermal u writes u
+instead (needed by pressure-energy, which evolves u).
+
+Internal units: kpc, 1e10 Msun, km/s. Particle IDs: the dense phase first (1..N_dense).
+"""
+
+import argparse
+import sys
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+from gadget_hdf5 import write_ic  # noqa: E402
+from lattice import fill_region, phase_mass, support_radius, wrap_into_box  # noqa: E402
+from psph_tools.kh import kh_timescale  # noqa: E402
+
+BOX = (256.0, 256.0, 16.0)
+SIZE_FRACTION = {"ci": 0.05, "small": 0.25, "paper": 1.0}  # of each variant's paper count
+
+
+@dataclass(frozen=True)
+class KhSetup:
+    """One KH configuration (module docstring); velocities in km/s, densities internal."""
+
+    particles: int = 1_000_000
+    rho_light: float = 1.0e-4
+    contrast: float = 2.0          # rho_1 / rho_2
+    sound_speed_light: float = 320.0
+    shear: float = 40.0            # v_2 = -v_1
+    perturbation: float = 4.0      # dv_y
+    wavelength: float = 128.0
+    mass_ratio: float = 1.0        # dense particle mass / light particle mass
+    gamma: float = 5.0 / 3.0
+    box: tuple = BOX
+
+    @property
+    def rho_dense(self):
+        return self.contrast * self.rho_light
+
+    @property
+    def pressure(self):
+        """P = rho_2 c_2^2 / gamma, the same in both phases."""
+        return self.rho_light * self.sound_speed_light**2 / self.gamma
+
+    @property
+    def interfaces(self):
+        """y of the two interfaces, a quarter and three quarters up the box."""
+        return (0.25 * self.box[1], 0.75 * self.box[1])
+
+    @property
+    def tau_kh(self):
+        """e-folding time 1 / sigma of the seeded mode (psph_tools.kh)."""
+        return kh_timescale(self.rho_dense, self.rho_light, 2.0 * self.shear, self.wavelength)
+
+
+VARIANTS = {
+    "wengen": KhSetup(),
+    "fig5": KhSetup(particles=500_000, rho_light=2.0e-4, sound_speed_light=640.0, shear=20.0,
+                    perturbation=2.0),
+    "fig6": KhSetup(contrast=20.0, mass_ratio=4.0),
+}
+
+
+def setup_for(variant, size):
+    """The variant's KhSetup with the particle count of the size preset."""
+    base = VARIANTS[variant]
+    return replace(base, particles=int(round(base.particles * SIZE_FRACTION[size])))
+
+
+def phase_lattices(setup):
+    """Dense (BCC) and light (cubic) lattice points. With m_d = mass_ratio m_l the number
+    densities are n_d = contrast / mass_ratio * n_l; the total count fixes n_l, and the dense
+    cells are those nearest to that ratio (lattice.cells_for_count)."""
+    lx, ly, lz = setup.box
+    half = lx * 0.5 * ly * lz  # each phase fills half the box
+    ratio = setup.contrast / setup.mass_ratio
+    n_light = setup.particles / (half * (1.0 + ratio))
+    y1, y2 = setup.interfaces
+    light = fill_region((0.0, y2, 0.0), (lx, y2 + ly - (y2 - y1), lz), n_light, "cubic")
+    dense = fill_region((0.0, y1, 0.0), (lx, y2, lz), None, "bcc", count=ratio * light.shape[0])
+    return dense, wrap_into_box(light, setup.box), half
+
+
+def seed_velocity(setup, pos):
+    """v_x of each phase and the seeded v_y (module docstring)."""
+    k = 2.0 * np.pi / setup.wavelength
+    y1, y2 = setup.interfaces
+    distance = np.minimum(np.abs(pos[:, 1] - y1), np.abs(pos[:, 1] - y2))
+    vel = np.zeros_like(pos)
+    vel[:, 1] = setup.perturbation * np.sin(k * pos[:, 0]) * np.exp(-k * distance)
+    return vel
+
+
+def kh_particles(setup, num_ngb=32.0):
+    """Positions, velocities, masses, u, h of a KhSetup, the dense phase first.
+
+    Raises ValueError if a phase's kernel support reaches half the box depth (L_z / 2), which
+    the minimum-image neighbour search cannot represent: use more particles or fewer neighbours.
+    """
+    dense, light, half = phase_lattices(setup)
+    pos = np.concatenate([dense, light])
+    is_dense = np.arange(pos.shape[0]) < dense.shape[0]
+    rho = np.where(is_dense, setup.rho_dense, setup.rho_light)
+    masses = (phase_mass(setup.rho_dense, (0, 0, 0), (half, 1, 1), dense.shape[0]),
+              phase_mass(setup.rho_light, (0, 0, 0), (half, 1, 1), light.shape[0]))
+    mass = np.where(is_dense, *masses)
+    h = support_radius(rho / mass, num_ngb)
+    if h.max() >= 0.5 * setup.box[2]:
+        raise ValueError(f"kernel support {h.max():.3g} kpc >= half the box depth "
+                         f"{0.5 * setup.box[2]:g} kpc: use more particles or a smaller DesNumNgb")
+    vel = seed_velocity(setup, pos)
+    vel[:, 0] = np.where(is_dense, -setup.shear, setup.shear)
+    u = setup.pressure / ((setup.gamma - 1.0) * rho)
+    entropy = setup.pressure / rho**setup.gamma  # P = A rho^gamma per phase: sharp at the interface
+    return {"pos": pos, "vel": vel, "mass": mass, "u": u, "entropy": entropy, "h": h,
+            "n_dense": int(dense.shape[0]), "mass_ratio": masses[0] / masses[1]}
+
+
+def parse_args(argv):
+    """Command line: output path, variant, size or --particles, neighbour number."""
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("output", help="IC file to write (HDF5)")
+    p.add_argument("--variant", choices=VARIANTS, default="wengen", help="setup (default wengen)")
+    p.add_argument("--size", choices=SIZE_FRACTION, default="small",
+                   help="fraction of the paper's particle count: ci 0.05, small 0.25, paper 1")
+    p.add_argument("--particles", type=int, help="approximate particle count (overrides --size)")
+    p.add_argument("--num-ngb", type=float, default=32.0, help="neighbour number of the run (h guess)")
+    p.add_argument("--thermal", choices=("entropy", "u"), default="entropy",
+                   help="write A (Entropy, default) or u (InternalEnergy; for pressure-energy)")
+    return p.parse_args(argv)
+
+
+def main(argv=None):
+    """Write the KH IC file and print N, the masses and tau_KH."""
+    args = parse_args(argv)
+    setup = setup_for(args.variant, args.size)
+    if args.particles is not None:
+        setup = replace(setup, particles=args.particles)
+    ic = kh_particles(setup, args.num_ngb)
+    entropy = args.thermal == "entropy"
+    n = write_ic(args.output, ic["pos"], ic["vel"], ic["mass"], ic["entropy" if entropy else "u"],
+                 setup.box, ic["h"], entropy)
+    print(f"N = {n} ({ic['n_dense']} dense, IDs 1..{ic['n_dense']}), mass ratio dense/light "
+          f"{ic['mass_ratio']:.4f}, P = {setup.pressure:.6e}, tau_KH = {setup.tau_kh:.6f} time units")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,57 @@
+#pragma once
+// Injection of a thermal energy E into the N particles nearest a point (a point blast, feedback),
+// exact for every formulation: the total thermal energy the EOM conserves,
+// E_th = sum_i P_i dV_i / (gamma - 1) (EOM-NOTES.md), rises by E to the tolerance of its solve.
+// The energy is shared equally (top hat) or by the kernel weight; each particle's share e_k
+// changes its evolved variable:
+//   u formulations: u_k += e_k / m_k, exact since E_th = sum m u;
+//   A formulations: A_k += lambda (gamma - 1) e_k / (m_k rho_bar_k^(gamma-1)), with lambda solved
+//   (GSL Brent) so that E_th rises by exactly E. For density-entropy lambda = 1 (rho does not
+//   depend on A); for pressure-entropy the new A_k also raise the kernel pressures
+//   P_i^(1/gamma) = y_i = sum_j m_j A_j^(1/gamma) W_ij of the neighbours, and lambda < 1 accounts
+//   for it. Neighbours keep their A.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string_view>
+#include <vector>
+
+#include "psph/core/box.hpp"
+#include "psph/core/particles.hpp"
+#include "psph/hydro/hydro_config.hpp"
+
+namespace psph {
+
+enum class InjectionShape { tophat, kernel };
+
+InjectionShape parse_injection_shape(std::string_view name);  // "tophat", "kernel"
+
+struct Injection {
+  std::array<double, 3> centre{};
+  std::size_t count = 64;
+  double energy = 0.0;
+  InjectionShape shape = InjectionShape::tophat;
+};
+
+struct InjectionResult {
+  std::vector<std::uint32_t> particles;  // the heated particles, nearest first
+  double lambda = 1.0;                   // scale of the A changes (1 for u formulations)
+  double relative_error = 0.0;           // (E_th,after - E_th,before - E) / E
+  int density_updates = 0;
+};
+
+// The count particles nearest x (minimum image in a periodic box), nearest first. Distances
+// equal to 1e-12 of the box diagonal tie and go to the smaller max-norm offset, then the smaller
+// ID, so that a lattice around a symmetry point gives a symmetric set (the central 4^3 cube of a
+// cell-centred cubic lattice for 64 around a cell corner). Throws InputError if count > size.
+std::vector<std::uint32_t> nearest_particles(const Particles& p, const Box& box,
+                                             const std::array<double, 3>& x, std::size_t count);
+
+// Adds inj.energy as described above. The density fields must describe the current state on
+// entry; update_density() must run the density loop on every particle (tree and sharing are the
+// caller's business). They describe the heated state on return. Throws RunError if the solve for
+// lambda does not converge.
+InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& box,
+                              const Injection& inj, const std::function<void()>& update_density);
+
+}  // namespace psph

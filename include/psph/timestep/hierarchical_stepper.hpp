@@ -1,0 +1,71 @@
+#pragma once
+// The hierarchical KDK leapfrog over one timeline segment (an output interval), as in GADGET-2
+// (Springel 2005, §5): each particle steps in its own power-of-two time bin; between two
+// synchronisation points every particle drifts (positions, predictions, h and kernel sums), and
+// at each one the particles whose steps end there (the active set) get density and forces from
+// the caller, their closing half kicks, new bins and their opening half kicks. With
+// IndividualTimesteps 0 every particle takes the smallest requested bin (one global step).
+//
+// Use per segment [t0, t1], with forces of every particle known at t0:
+//   begin_segment(t0, t1); start_steps(all)
+//   while (!segment_done()) {
+//     drift_to_next(); [tree; density and forces of active()]; finish_steps(active);
+//     if (!segment_done()) start_steps(active);
+//   }
+// At the segment end every particle has been kicked to t1: the state is synchronised.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "psph/core/box.hpp"
+#include "psph/core/particles.hpp"
+#include "psph/hydro/hydro_config.hpp"
+#include "psph/hydro/hydro_solver.hpp"
+#include "psph/timestep/particle_steps.hpp"
+#include "psph/timestep/timeline.hpp"
+#include "psph/timestep/timestep_config.hpp"
+#include "psph/timestep/timestep_limiter.hpp"
+#include "psph/tree/octree.hpp"
+
+namespace psph {
+
+class HierarchicalStepper {
+ public:
+  HierarchicalStepper(const TimestepConfig& steps, const HydroConfig& hydro, const Box& box,
+                      std::size_t n);
+
+  void begin_segment(double t0, double t1);
+  bool segment_done() const { return now_ == Timeline::ticks; }
+  double time() const { return timeline_.time(now_); }
+  const Timeline& timeline() const { return timeline_; }
+  Tick now() const { return now_; }
+  const ParticleSteps& steps() const { return steps_; }
+  // Reorder the step state like Particles::permute(order).
+  void permute(std::span<const std::uint32_t> order) { steps_.permute(order); }
+
+  // New steps for the particles `active` now (their forces just computed; the tree built at
+  // the current positions with h refreshed): requested bins, limiter, opening half kicks and the
+  // wake-ups of slow neighbours. Throws RunError for a step below MinSizeTimestep or one tick.
+  void start_steps(Particles& p, const Octree& tree, std::span<const std::uint32_t> active);
+  // Drifts every particle to the next synchronisation point; returns the time step taken.
+  double drift_to_next(Particles& p, HydroSolver& hydro);
+  // The particles whose steps end now, in increasing index order.
+  std::vector<std::uint32_t> active() const { return steps_.active_at(now_); }
+  // Closing half kicks of `active` (after their density and forces at the current time); their
+  // predictions and density fields then describe the kicked state.
+  void finish_steps(Particles& p, HydroSolver& hydro, std::span<const std::uint32_t> active);
+
+ private:
+  std::vector<int> requested_bins(const Particles& p, std::span<const std::uint32_t> active) const;
+
+  TimestepConfig cfg_;
+  HydroConfig hydro_cfg_;
+  Box box_;
+  Timeline timeline_{0.0, 0.0};
+  Tick now_ = Timeline::ticks;
+  ParticleSteps steps_;
+  TimestepLimiter limiter_;
+  std::vector<std::uint32_t> all_;  // 0..n-1
+};
+
+}  // namespace psph

@@ -1,0 +1,16 @@
+#pragma once
+// The timestep a particle asks for, from its own state after the force loop.
+#include <cstdint>
+
+#include "psph/core/particles.hpp"
+#include "psph/timestep/timestep_config.hpp"
+
+namespace psph {
+
+// dt_i = min(C h_i / v_sig,i, sqrt(2 eta h_i / |a_i|), MaxSizeTimestep): the Courant condition
+// on the largest signal velocity with any neighbour and the acceleration criterion of GADGET-2
+// with the kernel support radius in place of the softening (Springel 2005, §5, eq. 34). Throws
+// RunError naming the particle if dt_i < MinSizeTimestep.
+double particle_timestep(const Particles& p, std::uint32_t i, const TimestepConfig& c);
+
+}  // namespace psph

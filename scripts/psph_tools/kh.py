@@ -1,0 +1,61 @@
+"""Kelvin-Helmholtz analysis: linear growth rate, the amplitude of the seeded v_y mode, and its
+measured growth rate.
+
+Linear theory (Chandrasekhar 1961, section 101): a vortex sheet between densities rho_1 and
+rho_2 with velocity jump dv grows at wavenumber k = 2 pi / lambda as exp(sigma t) with
+    sigma = k |dv| sqrt(rho_1 rho_2) / (rho_1 + rho_2);
+tau_KH = 1 / sigma is the e-folding time used as the time unit of the KH tests (Agertz et al.
+2007; Hopkins 2012, section 4.3). The incompressible rate holds for the subsonic shear of these
+tests (|dv| / c_s <= 1/4 in the light phase).
+
+Mode amplitude (McNally, Lyra & Passy 2012, eq. 10-13, for interfaces at any y): with
+d_i = exp(-k |y_i - y_interface|) (the interface nearest to particle i, minimum image in y),
+    s_i = v_y,i sin(k x_i) d_i,   c_i = v_y,i cos(k x_i) d_i,
+    M = 2 sqrt[(sum s_i V_i / sum d_i V_i)^2 + (sum c_i V_i / sum d_i V_i)^2],   V_i = m_i / rho_i.
+For v_y = A sin(k x + phi) independent of y this gives M = A exactly.
+"""
+
+import numpy as np
+
+
+def kh_growth_rate(rho_1, rho_2, dv, wavelength):
+    """Linear growth rate sigma = k |dv| sqrt(rho_1 rho_2) / (rho_1 + rho_2) (Chandrasekhar 1961,
+    eq. 101.20 without gravity or surface tension)."""
+    k = 2.0 * np.pi / wavelength
+    return k * abs(dv) * np.sqrt(rho_1 * rho_2) / (rho_1 + rho_2)
+
+
+def kh_timescale(rho_1, rho_2, dv, wavelength):
+    """tau_KH = 1 / sigma, the e-folding time of the linear mode."""
+    return 1.0 / kh_growth_rate(rho_1, rho_2, dv, wavelength)
+
+
+def interface_distance(y, interfaces, box_y=None):
+    """|y - y_interface| to the nearest of the interfaces (minimum image when box_y is given)."""
+    d = np.asarray(y, dtype=float)[:, None] - np.asarray(interfaces, dtype=float)[None, :]
+    if box_y is not None:
+        d -= box_y * np.round(d / box_y)
+    return np.min(np.abs(d), axis=1)
+
+
+def mode_amplitude(pos, vel, volume, wavelength, interfaces, box_y=None):
+    """McNally et al. (2012) amplitude M of the v_y mode of the given wavelength along x
+    (module docstring); volume = m / rho per particle."""
+    k = 2.0 * np.pi / wavelength
+    d = np.exp(-k * interface_distance(pos[:, 1], interfaces, box_y)) * volume
+    vy = vel[:, 1]
+    norm = np.sum(d)
+    s = np.sum(vy * np.sin(k * pos[:, 0]) * d) / norm
+    c = np.sum(vy * np.cos(k * pos[:, 0]) * d) / norm
+    return 2.0 * np.hypot(s, c)
+
+
+def fit_growth_rate(times, amplitudes, window):
+    """Least-squares slope of ln M against t for window[0] <= t <= window[1]: the measured
+    exponential growth rate (NaN with fewer than two points or non-positive amplitudes)."""
+    t, m = np.asarray(times, dtype=float), np.asarray(amplitudes, dtype=float)
+    keep = (t >= window[0]) & (t <= window[1]) & (m > 0.0)
+    if np.count_nonzero(keep) < 2:
+        return float("nan")
+    slope, _ = np.polyfit(t[keep], np.log(m[keep]), 1)
+    return float(slope)

@@ -1,0 +1,169 @@
+"""Kelvin-Helmholtz tests (Hopkins 2012, section 4.3): the Wengen setup ("kh", Fig. 2) and the
+Fig. 5 ("kh-fig5") and Fig. 6 ("kh-fig6") variants of ics/make_kh.py.
+
+Measures, per run and snapshot: the McNally et al. (2012) amplitude of the seeded v_y mode
+(psph_tools.kh) against t / tau_KH, its growth rate fitted over 0.5-1.5 tau_KH compared with
+linear theory (1 / tau_KH), and the colour-mixing fraction (psph_tools.mixing; colour = the
+initial phase). Figures: the mode amplitude and mixing against time, and specific-entropy slices
+through the middle of the box (like the paper's Fig. 2).
+
+Kernels: cubic spline with 32 neighbours, as the paper's Fig. 4 finds no difference for this
+test; the Fig. 5 variant uses the quintic spline with 128 neighbours (the paper's good case)
+except at size ci, where its support would exceed half the 16 kpc box depth.
+"""
+
+import numpy as np
+
+from psph_tools.kh import fit_growth_rate, mode_amplitude
+from psph_tools.mixing import mixed_fraction
+from psph_tools.snapshot import load_snapshot
+from psph_tools.sph_map import box_grid, slice_map
+from psph_tools.suite import figures, paths  # noqa: F401  (paths: ics/ on sys.path)
+from psph_tools.suite.problem import Problem, RunSpec
+
+import make_kh  # noqa: E402
+from gadget_hdf5 import write_ic  # noqa: E402
+
+END_TIME = {"ci": 1.5, "small": 3.0}  # tau_KH; paper: the last time of the paper's figure
+PAPER_END = {"wengen": 8.0, "fig5": 3.0, "fig6": 10.0}
+SNAPSHOT_INTERVAL = {"ci": 0.1, "small": 0.1, "paper": 0.25}  # tau_KH
+FIT_WINDOW = (0.5, 1.5)  # tau_KH
+MAP_TIMES = {"ci": (0.5, 1.0, 1.5), "small": (1.0, 2.0, 3.0)}
+MAP_PIXELS = {"ci": 256, "small": 512, "paper": 512}
+
+
+def kernel_for(variant, size):
+    """(KernelType, DesNumNgb) of a variant at a size (module docstring)."""
+    if variant == "fig5" and size != "ci":
+        return "quintic-spline", 128
+    return "cubic-spline", 32
+
+
+def kh_params(setup, size, variant, formulation):
+    """psph parameters of one KH run."""
+    kernel, ngb = kernel_for(variant, size)
+    end = END_TIME.get(size, PAPER_END[variant])
+    return {"TimeBegin": 0.0, "TimeMax": end * setup.tau_kh,
+            "TimeBetSnapshot": SNAPSHOT_INTERVAL[size] * setup.tau_kh, "PeriodicBoundariesOn": 1,
+            "SphFormulation": formulation, "SmoothingLengthWeight": "number", "KernelType": kernel,
+            "DesNumNgb": ngb, "GammaAdiabatic": setup.gamma, "CourantFac": 0.15}
+
+
+def kh_ic_writer(setup, num_ngb, formulation):
+    """A function writing the KH ICs of setup to a path: A per phase for the formulations that
+    evolve A, u for pressure-energy (make_kh.py)."""
+    entropy = formulation != "pressure-energy"
+
+    def write(path):
+        ic = make_kh.kh_particles(setup, num_ngb)
+        write_ic(path, ic["pos"], ic["vel"], ic["mass"], ic["entropy" if entropy else "u"],
+                 setup.box, ic["h"], entropy)
+    return write
+
+
+def dense_ids(path, setup):
+    """IDs of the dense phase: the particles between the interfaces at t = 0 (path)."""
+    snap = load_snapshot(path)
+    y1, y2 = setup.interfaces
+    return snap.ids[(snap.pos[:, 1] >= y1) & (snap.pos[:, 1] < y2)]
+
+
+def snapshot_measures(path, setup, dense, num_ngb):
+    """(t / tau_KH, mode amplitude / dv_y, mixed fraction) of one snapshot; dense: the IDs of
+    the dense phase (the colour)."""
+    snap = load_snapshot(path)
+    volume = snap.mass / snap.density
+    amplitude = mode_amplitude(snap.pos, snap.vel, volume, setup.wavelength, setup.interfaces,
+                               setup.box[1])
+    mixed = mixed_fraction(snap.pos, np.isin(snap.ids, dense), snap.box, int(num_ngb))
+    return snap.time / setup.tau_kh, amplitude / setup.perturbation, mixed
+
+
+def entropy_slice(path, pixels):
+    """log10 of the specific entropy A on the slice z = L_z / 2 (Shepard-normalised)."""
+    snap = load_snapshot(path)
+    grid = box_grid(snap.box, pixels)
+    kernel = snap.parameters.get("KernelType", "cubic-spline")
+    values = slice_map(snap.pos, snap.h, snap.mass / snap.density, np.log10(snap.entropy), grid,
+                       0.5 * snap.box[2], snap.box, kernel, normalize=True)
+    return snap.time, values
+
+
+class KelvinHelmholtz(Problem):
+    """One of the KH variants of make_kh.py."""
+
+    default_formulations = ("pressure-entropy", "density-entropy")
+
+    def __init__(self, variant):
+        self.variant = variant
+        self.name = {"wengen": "kh", "fig5": "kh-fig5", "fig6": "kh-fig6"}[variant]
+        self.title = {"wengen": "Kelvin-Helmholtz, Wengen setup (Hopkins 2012, Fig. 2)",
+                      "fig5": "Kelvin-Helmholtz, Fig. 5 variant (weaker seed, noisier)",
+                      "fig6": "Kelvin-Helmholtz, Fig. 6 variant (contrast 20, unequal masses)"}[variant]
+
+    def runs(self, size, formulations):
+        setup = make_kh.setup_for(self.variant, size)
+        _, ngb = kernel_for(self.variant, size)
+        context = {"setup": setup, "num_ngb": ngb, "size": size}
+        return [RunSpec(f, kh_ic_writer(setup, ngb, f), kh_params(setup, size, self.variant, f),
+                        context) for f in formulations]
+
+    def analyse(self, results, out_dir):
+        runs, series = {}, {}
+        for r in results:
+            if r.ok:
+                runs[r.spec.label], series[r.spec.label] = run_measures(r)
+        if not runs:
+            return {"runs": {}}, []
+        setup = results[0].spec.context["setup"]
+        figures_written = self.plot(results, series, setup, out_dir)
+        summary = {"tau_kh": setup.tau_kh, "linear_growth_rate": 1.0 / setup.tau_kh,
+                   "fit_window_tau": list(FIT_WINDOW), "wavelength": setup.wavelength,
+                   "perturbation": setup.perturbation, "contrast": setup.contrast,
+                   "particles": setup.particles}
+        return {"runs": runs, **summary}, figures_written
+
+    def plot(self, results, series, setup, out_dir):
+        """The mode-amplitude, mixing and entropy-map figures; returns their file names."""
+        amp = {k: (s[0], s[1]) for k, s in series.items()}
+        t = np.linspace(0.0, max(s[0][-1] for s in series.values()), 50)
+        first = next(iter(series.values()))
+        anchor = np.interp(FIT_WINDOW[0], first[0], first[1])
+        reference = (t, anchor * np.exp(t - FIT_WINDOW[0]), "linear theory, exp(t / tau_KH)")
+        names = [f"{self.name}_mode.png", f"{self.name}_mixing.png", f"{self.name}_entropy.png"]
+        figures.time_series(amp, "t / tau_KH", "mode amplitude / dv_y", out_dir / names[0],
+                            f"{self.name}: seeded v_y mode", logy=True, reference=reference)
+        figures.time_series({k: (s[0], s[2]) for k, s in series.items()}, "t / tau_KH",
+                            "mixed fraction", out_dir / names[1], f"{self.name}: colour mixing")
+        self.plot_maps(results, setup, out_dir / names[2])
+        return names
+
+    def plot_maps(self, results, setup, path):
+        """Entropy slices of every run at the MAP_TIMES (tau_KH) of the size."""
+        size = results[0].spec.context["size"]
+        wanted = MAP_TIMES.get(size, (2.0, PAPER_END[self.variant]))
+        rows = {}
+        for r in results:
+            if not r.ok:
+                continue
+            snaps = r.snapshots()
+            times = [load_snapshot(s).time / setup.tau_kh for s in snaps]
+            picks = figures.nearest_snapshots(times, wanted)
+            rows[r.spec.label] = [(f"t = {times[k]:.2f} tau_KH", entropy_slice(snaps[k], MAP_PIXELS[size])[1])
+                                  for k in picks]
+        figures.map_grid(rows, path, f"{self.name}: specific entropy A, slice z = L_z / 2", "log10 A",
+                         (0.0, setup.box[0], 0.0, setup.box[1]), cmap="inferno")
+
+
+def run_measures(result):
+    """Metrics of one run and its (t / tau, amplitude, mixed) series."""
+    ctx = result.spec.context
+    snaps = result.snapshots()
+    dense = dense_ids(snaps[0], ctx["setup"])
+    rows = np.array([snapshot_measures(s, ctx["setup"], dense, ctx["num_ngb"]) for s in snaps])
+    t, amplitude, mixed = rows.T
+    rate = fit_growth_rate(t, amplitude, FIT_WINDOW)  # per tau_KH: linear theory gives 1
+    metrics = {"t_over_tau": t.tolist(), "mode_amplitude": amplitude.tolist(),
+               "mixed_fraction": mixed.tolist(), "growth_rate_over_linear": rate,
+               "final_mixed_fraction": float(mixed[-1]), "wall_seconds": result.wall_seconds}
+    return metrics, (t, amplitude, mixed)

@@ -1,0 +1,195 @@
+#include "psph/hydro/energy_injection.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <tuple>
+
+#include <fmt/format.h>
+
+#include "psph/core/error.hpp"
+#include "psph/hydro/conserved_totals.hpp"
+#include "psph/kernels/kernel.hpp"
+
+namespace psph {
+namespace {
+
+// Sort key of a particle: quantised distance^2, quantised max-norm offset, ID; and its distance.
+struct Rank {
+  long long r2, chebyshev;
+  std::uint64_t id;
+  double r;
+  std::uint32_t index;
+  bool operator<(const Rank& o) const {
+    return std::tie(r2, chebyshev, id) < std::tie(o.r2, o.chebyshev, o.id);
+  }
+};
+
+std::vector<Rank> ranks_about(const Particles& p, const Box& box, const std::array<double, 3>& x) {
+  const double diag2 = box.size[0] * box.size[0] + box.size[1] * box.size[1] +
+                       box.size[2] * box.size[2];
+  const double quantum2 = 1e-12 * diag2, quantum = std::sqrt(quantum2);
+  std::vector<Rank> ranks(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double r2 = 0.0, cheb = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = box.wrap(p.pos[a][i] - x[a], a);
+      r2 += d * d;
+      cheb = std::max(cheb, std::abs(d));
+    }
+    ranks[i] = {std::llround(r2 / quantum2), std::llround(cheb / quantum), p.id[i], std::sqrt(r2),
+                static_cast<std::uint32_t>(i)};
+  }
+  return ranks;
+}
+
+// The first count ranks about x in order (the rest unordered behind them).
+std::vector<Rank> sorted_ranks(const Particles& p, const Box& box, const std::array<double, 3>& x,
+                               std::size_t count) {
+  if (count > p.size())
+    throw InputError(fmt::format("InjectionParticles {} exceeds the number of particles {}",
+                                 count, p.size()));
+  std::vector<Rank> ranks = ranks_about(p, box, x);
+  std::partial_sort(ranks.begin(), ranks.begin() + static_cast<std::ptrdiff_t>(count),
+                    ranks.end());
+  return ranks;
+}
+
+// Shares e_k of the energy: equal, or W(r_k, H) with H the distance of the nearest particle
+// beyond the selected ones (so that every selected particle has a positive share).
+std::vector<double> energy_shares(const std::vector<Rank>& ranks, const Injection& inj,
+                                  KernelType kernel) {
+  const std::size_t count = inj.count;
+  std::vector<double> share(count, inj.energy / static_cast<double>(count));
+  if (inj.shape == InjectionShape::tophat) return share;
+  double support = std::numeric_limits<double>::infinity();
+  for (std::size_t k = count; k < ranks.size(); ++k)
+    if (ranks[k].r2 > ranks[count - 1].r2) support = std::min(support, ranks[k].r);
+  if (!std::isfinite(support))
+    throw InputError("InjectionShape kernel: no particle lies beyond the InjectionParticles "
+                     "nearest the centre, so the kernel support is undefined");
+  double total = 0.0;
+  dispatch_kernel(kernel, [&](auto k) {
+    for (std::size_t j = 0; j < count; ++j)
+      total += share[j] = kernel_w<decltype(k)>(ranks[j].r, 1.0 / support);
+  });
+  for (double& e : share) e *= inj.energy / total;
+  return share;
+}
+
+double thermal_energy(const Particles& p, double gamma) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += p.mass[i] * consistent_internal_energy(p, i, gamma);
+  return e;
+}
+
+// F(lambda) = E_th(A0 + lambda dA) - (E_th,before + E) for the heated particles.
+struct EnergyResidual {
+  Particles& p;
+  const std::vector<std::uint32_t>& heated;
+  std::vector<double> a0, da;
+  const std::function<void()>& update_density;
+  double target, gamma;
+  double last_lambda = std::numeric_limits<double>::quiet_NaN(), last_residual = 0.0;
+  int updates = 0;
+
+  double operator()(double lambda) {
+    for (std::size_t k = 0; k < heated.size(); ++k)
+      p.entropy[heated[k]] = p.thermal_pred[heated[k]] = a0[k] + lambda * da[k];
+    update_density();
+    ++updates;
+    last_lambda = lambda;
+    return last_residual = thermal_energy(p, gamma) - target;
+  }
+};
+
+double residual_at(double lambda, void* f) { return (*static_cast<EnergyResidual*>(f))(lambda); }
+
+// Brent's method (GSL) on [lo, hi] with F(lo) < 0 < F(hi), to |F| <= tol or a collapsed bracket.
+double solve_lambda(EnergyResidual& f, double lo, double hi, double tol) {
+  using Solver = std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)>;
+  const Solver solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent), gsl_root_fsolver_free);
+  gsl_function fn{&residual_at, &f};
+  gsl_root_fsolver_set(solver.get(), &fn, lo, hi);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    gsl_root_fsolver_iterate(solver.get());
+    const double lambda = gsl_root_fsolver_root(solver.get());
+    const double a = gsl_root_fsolver_x_lower(solver.get());
+    const double b = gsl_root_fsolver_x_upper(solver.get());
+    const double residual = std::abs(f.last_lambda == lambda ? f.last_residual : f(lambda));
+    if (residual <= tol || gsl_root_test_interval(a, b, 0.0, 1e-15) == GSL_SUCCESS) return lambda;
+  }
+  throw RunError(fmt::format("energy injection: the entropy scale lambda did not converge in "
+                             "[{:.9g}, {:.9g}]", gsl_root_fsolver_x_lower(solver.get()),
+                             gsl_root_fsolver_x_upper(solver.get())));
+}
+
+// Brackets the root of the increasing F from lambda = 1 (F(0) = -E < 0) and solves for it.
+double bracket_and_solve(EnergyResidual& f, double energy) {
+  const double tol = 1e-12 * energy;
+  const double f1 = f(1.0);
+  if (std::abs(f1) <= tol) return 1.0;
+  double lo = 0.0, hi = 1.0;
+  if (f1 < 0.0) {
+    for (lo = 1.0, hi = 2.0; f(hi) < 0.0; lo = hi, hi *= 2.0)
+      if (hi > 1e12) throw RunError("energy injection: no entropy scale reaches the energy");
+  }
+  return solve_lambda(f, lo, hi, tol);
+}
+
+}  // namespace
+
+InjectionShape parse_injection_shape(std::string_view name) {
+  if (name == "tophat") return InjectionShape::tophat;
+  if (name == "kernel") return InjectionShape::kernel;
+  throw std::invalid_argument(
+      fmt::format("unknown InjectionShape '{}' (valid: tophat, kernel)", name));
+}
+
+std::vector<std::uint32_t> nearest_particles(const Particles& p, const Box& box,
+                                             const std::array<double, 3>& x, std::size_t count) {
+  const std::vector<Rank> ranks = sorted_ranks(p, box, x, count);
+  std::vector<std::uint32_t> nearest(count);
+  for (std::size_t k = 0; k < count; ++k) nearest[k] = ranks[k].index;
+  return nearest;
+}
+
+InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& box,
+                              const Injection& inj, const std::function<void()>& update_density) {
+  const std::vector<Rank> ranks = sorted_ranks(p, box, inj.centre, inj.count);
+  const std::vector<double> share = energy_shares(ranks, inj, cfg.kernel);
+  InjectionResult result;
+  for (std::size_t k = 0; k < inj.count; ++k) result.particles.push_back(ranks[k].index);
+  const double before = thermal_energy(p, cfg.gamma);
+  EnergyResidual f{p, result.particles, {}, {}, update_density, before + inj.energy, cfg.gamma};
+  for (std::size_t k = 0; k < inj.count; ++k) {
+    const std::uint32_t i = result.particles[k];
+    const double rho_bar = p.mass[i] * p.y[i] / p.weight[i];  // m / dV (Hopkins 2012 eq. 8)
+    f.a0.push_back(p.thermal_pred[i]);
+    // u: du = e_k / m_k; A: dA = (gamma - 1) du / rho_bar^(gamma - 1) (EOM-NOTES.md, traps)
+    const double du = share[k] / p.mass[i];
+    f.da.push_back(evolved_variable(cfg.formulation) == ThermalVariable::energy
+                       ? du
+                       : (cfg.gamma - 1.0) * du / std::pow(rho_bar, cfg.gamma - 1.0));
+  }
+  if (evolved_variable(cfg.formulation) == ThermalVariable::energy) {
+    for (std::size_t k = 0; k < inj.count; ++k)
+      p.internal_energy[result.particles[k]] = p.thermal_pred[result.particles[k]] = f.a0[k] + f.da[k];
+    update_density();
+    result.density_updates = 1;
+  } else {
+    result.lambda = bracket_and_solve(f, inj.energy);
+    if (f.last_lambda != result.lambda) f(result.lambda);
+    result.density_updates = f.updates;
+  }
+  result.relative_error = (thermal_energy(p, cfg.gamma) - before - inj.energy) / inj.energy;
+  return result;
+}
+
+}  // namespace psph

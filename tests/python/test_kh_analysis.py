@@ -1,0 +1,94 @@
+"""psph_tools.kh (linear growth rate, McNally mode amplitude, fitted growth) and
+psph_tools.mixing (colour-mixing fraction) on synthetic particle sets with known answers."""
+
+import numpy as np
+import pytest
+
+from psph_tools.kh import fit_growth_rate, interface_distance, kh_growth_rate, kh_timescale, mode_amplitude
+from psph_tools.mixing import mixed_fraction
+
+L = 256.0
+WAVELENGTH = 128.0
+INTERFACES = (64.0, 192.0)
+
+
+def kh_lattice(n=64, layers=2):
+    """A cell-centred n x n x layers lattice over 256 x 256 x 16 with unit volumes."""
+    axis = (np.arange(n) + 0.5) * L / n
+    z = (np.arange(layers) + 0.5) * 16.0 / layers
+    pos = np.stack(np.meshgrid(axis, axis, z, indexing="ij"), -1).reshape(-1, 3)
+    return pos, np.ones(pos.shape[0])
+
+
+def test_growth_rate_formula():
+    # Equal densities: sigma = k dv / 2; rho_2 = rho_1 / 2: sigma = k dv sqrt(1/2) / (3/2).
+    k = 2.0 * np.pi / WAVELENGTH
+    assert kh_growth_rate(1.0, 1.0, 80.0, WAVELENGTH) == pytest.approx(k * 40.0, rel=1e-15)
+    want = k * 80.0 * np.sqrt(2.0) / 3.0
+    assert kh_growth_rate(2.0, 1.0, -80.0, WAVELENGTH) == pytest.approx(want, rel=1e-15)
+    assert kh_timescale(2.0, 1.0, 80.0, WAVELENGTH) * kh_growth_rate(2.0, 1.0, 80.0, WAVELENGTH) == 1.0
+
+
+@pytest.mark.parametrize("phase", [0.0, 0.7, 2.5])
+def test_mode_amplitude_of_a_pure_mode_is_its_amplitude(phase):
+    # v_y = A sin(k x + phase), uniform in y: M = A. On a lattice with whole wavelengths along
+    # x the discrete sums of sin^2, cos^2 and sin cos are exact, so only roundoff remains.
+    pos, volume = kh_lattice()
+    vel = np.zeros_like(pos)
+    vel[:, 1] = 3.0 * np.sin(2.0 * np.pi * pos[:, 0] / WAVELENGTH + phase)
+    assert mode_amplitude(pos, vel, volume, WAVELENGTH, INTERFACES, L) == pytest.approx(3.0, rel=1e-12)
+    # Another wavelength is orthogonal: it does not show in the lambda = 128 measure.
+    vel[:, 1] = np.sin(2.0 * np.pi * pos[:, 0] / 64.0)
+    assert mode_amplitude(pos, vel, volume, WAVELENGTH, INTERFACES, L) < 1e-12
+
+
+def test_mode_amplitude_of_the_seed_shape():
+    # v_y = A sin(kx) exp(-k d): M = A R, R = sum e^{-2kd} / sum e^{-kd} over y. In the continuum,
+    # with d up to L/4 (k L/4 = pi), R = (1 - e^{-2 pi}) / (2 (1 - e^{-pi})). The midpoint rule
+    # on rows dy apart underestimates sum e^{-akd} by (a k dy)^2 / 24, so R by (k dy)^2 / 8:
+    # 3e-4 for 256 rows (k dy = 0.049).
+    pos, volume = kh_lattice(n=256)
+    k = 2.0 * np.pi / WAVELENGTH
+    vel = np.zeros_like(pos)
+    vel[:, 1] = 2.0 * np.sin(k * pos[:, 0]) * np.exp(-k * interface_distance(pos[:, 1], INTERFACES, L))
+    r = (1.0 - np.exp(-2.0 * np.pi)) / (2.0 * (1.0 - np.exp(-np.pi)))
+    assert mode_amplitude(pos, vel, volume, WAVELENGTH, INTERFACES, L) == pytest.approx(2.0 * r, rel=5e-4)
+
+
+def test_interface_distance_is_periodic():
+    d = interface_distance(np.array([0.0, 64.0, 100.0, 250.0]), INTERFACES, L)
+    np.testing.assert_allclose(d, [64.0, 0.0, 36.0, 58.0])
+
+
+def test_fit_growth_rate_recovers_an_exponential():
+    t = np.linspace(0.0, 3.0, 31)
+    m = 0.3 * np.exp(1.7 * t)
+    m[t > 2.0] = 5.0  # saturation outside the window must not matter
+    assert fit_growth_rate(t, m, (0.5, 1.5)) == pytest.approx(1.7, rel=1e-10)
+    assert np.isnan(fit_growth_rate(t, m, (0.51, 0.55)))
+
+
+def cubic_block(nx=16, n=8):
+    """Unit-spacing cubic lattice in a periodic (nx, n, n) box."""
+    axes = [np.arange(k) + 0.5 for k in (nx, n, n)]
+    return np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3), (nx, n, n)
+
+
+def test_mixing_of_two_slabs_counts_the_planes_within_reach():
+    # Colour 1 for x < 8 in a periodic 16-plane lattice: two interfaces (x = 8 and x = 0 = 16).
+    # The 32 nearest neighbours of a cubic lattice are the shells out to distance 2 (6 + 12 + 8
+    # + 6 points), so 2 planes on each side of each interface are mixed: 8 / 16. With 26
+    # neighbours (out to sqrt(3)) only the planes next to an interface: 4 / 16. Exact counts.
+    pos, box = cubic_block()
+    colour = pos[:, 0] < 8.0
+    assert mixed_fraction(pos, colour, box, num_ngb=32) == 0.5
+    assert mixed_fraction(pos, colour, box, num_ngb=26) == 0.25
+    # Without periodicity only the x = 8 interface remains: 4 / 16 planes at 32 neighbours.
+    assert mixed_fraction(pos, colour, None, num_ngb=32) == 0.25
+
+
+def test_random_colours_are_fully_mixed():
+    # Each particle's 32 neighbours all share its colour with probability 2^-32: fraction 1.
+    pos, box = cubic_block()
+    colour = np.random.default_rng(0).integers(0, 2, pos.shape[0])
+    assert mixed_fraction(pos, colour, box) == 1.0

@@ -1,0 +1,121 @@
+"""scripts/suite: progress parsing, metrics/index writing, every problem's ICs and parameters
+accepted by psph at size ci, and `scripts/suite sod --size ci` end to end."""
+
+import io
+import json
+import os
+import subprocess
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, psph_binary
+from psph_tools.suite import cli
+from psph_tools.suite.progress import ProgressBar, format_seconds, parse_step
+from psph_tools.suite.report import json_safe, write_index, write_metrics
+from psph_tools.suite.runner import mpirun_command, run
+
+
+def test_parse_step_reads_psph_step_lines():
+    line = "step     12  t 1.234500e-02  dt 1.000e-03  active 2304  wall 0.020 s\n"
+    assert parse_step(line) == (12, 0.012345)
+    assert parse_step("psph 0.1.0: 2304 particles from ic.hdf5, 2 ranks\n") is None
+    assert parse_step("run summary: steps 72, particle updates 165888\n") is None
+
+
+class FakeClock:
+    def __init__(self):
+        self.now = 100.0
+
+    def __call__(self):
+        return self.now
+
+
+def test_progress_bar_percent_elapsed_and_remaining():
+    # 25% of TimeMax after 10 s: 30 s remain at the same rate.
+    clock, out = FakeClock(), io.StringIO()
+    bar = ProgressBar("sod/pressure-entropy", 0.1, 0.5, out, clock)
+    clock.now += 10.0
+    bar.update(7, 0.2)
+    text = bar.text()
+    assert " 25.0%" in text and "elapsed    10s" in text and "remaining ~30s" in text
+    assert out.getvalue().count("\n") == 1  # not a terminal: one line per new 10%
+    bar.update(8, 0.21)
+    assert out.getvalue().count("\n") == 1
+    bar.finish(True)
+    assert "done in 10s (8 steps)" in out.getvalue()
+    assert format_seconds(3725) == "1h02m" and format_seconds(185) == "3m05s"
+
+
+def test_mpirun_flags():
+    cmd = mpirun_command(2 * (os.cpu_count() or 1), ["psph", "run.param"])
+    assert "--oversubscribe" in cmd and cmd[-2:] == ["psph", "run.param"]
+    assert ("--allow-run-as-root" in cmd) == (os.geteuid() == 0)
+    assert "--oversubscribe" not in mpirun_command(1, ["psph"])
+
+
+def test_metrics_are_json_with_nan_as_null_and_index_lists_tests(tmp_path):
+    for name in ("b-test", "a-test"):
+        (tmp_path / name).mkdir()
+        write_metrics(tmp_path / name, {"title": name.upper(), "size": "ci", "figures": ["x.png"],
+                                        "status": {"run": {"ok": True, "wall_seconds": 1.5}},
+                                        "runs": {"run": {"value": np.float64(0.25), "bad": float("nan"),
+                                                         "series": [1.0, 2.0]}}})
+    m = json.loads((tmp_path / "a-test" / "metrics.json").read_text())
+    assert m["runs"]["run"] == {"value": 0.25, "bad": None, "series": [1.0, 2.0]}
+    page = write_index(tmp_path).read_text()
+    assert page.index("A-TEST") < page.index("B-TEST")
+    assert "<img src='a-test/x.png'" in page and "0.25" in page
+    assert json_safe({"k": (np.int64(3), float("inf"))}) == {"k": [3, None]}
+
+
+@pytest.mark.parametrize("name", ["sod", "sedov", "kh", "kh-fig5", "kh-fig6", "blob"])
+def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
+    # TimeMax = TimeBegin: psph reads IC and parameters, computes the first forces and writes
+    # snapshot 000, which is enough for the analysis of the problems that need no t > 0.
+    problem = cli.PROBLEMS[name]()
+    specs = problem.runs("ci", problem.default_formulations)
+    assert len({s.label for s in specs}) == len(specs) >= 2
+    spec = specs[0]
+    spec = replace(spec, params={**spec.params, "TimeMax": spec.params.get("TimeBegin", 0.0),
+                                 "TimeBetSnapshot": 0})
+    result = run(spec, tmp_path / spec.label, psph_binary(), 2, name, io.StringIO())
+    assert result.ok, result.error
+    assert [s.name for s in result.snapshots()] == ["snapshot_000.hdf5"]
+    if name in ("kh", "kh-fig5", "kh-fig6", "blob"):
+        metrics, figures = problem.analyse([result], tmp_path)
+        assert all((tmp_path / f).stat().st_size > 5000 for f in figures)
+        assert spec.label in metrics["runs"]
+
+
+@pytest.fixture(scope="module")
+def sod_suite(tmp_path_factory):
+    out = tmp_path_factory.mktemp("suite")
+    env = dict(os.environ, PSPH_BINARY=str(psph_binary()))
+    proc = subprocess.run([str(ROOT / "scripts" / "suite"), "sod", "--size", "ci", "--out", str(out)],
+                          capture_output=True, text=True, env=env, timeout=600)
+    return out, proc
+
+
+def test_suite_sod_ci_end_to_end(sod_suite):
+    out, proc = sod_suite
+    assert proc.returncode == 0, proc.stderr
+    assert "100.0%" in proc.stderr and "done in" in proc.stderr
+    m = json.loads((out / "sod" / "metrics.json").read_text())
+    assert m["size"] == "ci" and set(m["runs"]) == {"pressure-entropy", "density-entropy", "pressure-energy"}
+    for label, r in m["runs"].items():
+        assert m["status"][label]["ok"]
+        # At ci resolution (2304 particles, ~1.5 spacings per kernel radius in the light gas)
+        # the measured L1 errors are 0.02-0.05; 0.1 is twice that. p* is set by the plateau
+        # medians: within 10% of the exact 0.294.
+        assert 0.0 < r["l1_rho"] < 0.1 and 0.0 < r["l1_vx"] < 0.1 and 0.0 < r["l1_p"] < 0.1
+        assert r["p_star"] == pytest.approx(r["p_star_exact"], rel=0.1)
+        assert r["time"] == pytest.approx(0.2)
+        assert (out / "sod" / f"sod_{label}.png").stat().st_size > 10_000
+    # The paper's point (Hopkins 2012, section 4.1): the pressure formulations remove most of
+    # the pressure blip at the contact (measured 0.07 vs 0.17 of p* at ci).
+    blip = {k: r["contact_blip_rel"] for k, r in m["runs"].items()}
+    assert max(blip["pressure-entropy"], blip["pressure-energy"]) < blip["density-entropy"]
+    page = (out / "index.html").read_text()
+    assert all(f"sod/sod_{label}.png" in page for label in m["runs"])
