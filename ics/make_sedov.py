@@ -13,6 +13,13 @@ On a cell-centred lattice the distances from the centre (a cell corner) are dege
 nearest particles are unique, but the next shell ties 8 cube corners with 24 other particles.
 Ties (equal r to 1e-9 of the spacing) are broken by the smaller max-norm distance, so the top
 hat is the central 4 x 4 x 4 cube and keeps the lattice's cubic symmetry (no net momentum).
+
+For runs with psph use --energy 0 (the uniform cold medium) and let psph inject the blast
+(params/sedov.param: InjectionEnergy, InjectionParticles; the same 4 x 4 x 4 cube). psph's
+injection raises the thermal energy that each formulation conserves by exactly E; a hot spot in
+the IC is instead converted to the evolved variable particle by particle, which for
+pressure-entropy lowers the entropy of the hot particles' neighbours (their kernel pressure
+includes the hot particles) and does not add exactly E.
 """
 
 import argparse

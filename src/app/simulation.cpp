@@ -111,11 +111,11 @@ void Simulation::inject_energy() {
                inj.centre[2], r.lambda, r.relative_error, r.density_updates);
 }
 
-// Density and forces of the active particles (this rank's part of them), shared to all ranks.
+// Density of the active particles and their neighbours, forces of the active particles (this
+// rank's part of each), shared to all ranks.
 void Simulation::compute_hydro(const std::vector<std::uint32_t>& active) {
-  const std::vector<std::uint32_t> owned = domain_.owned_subset(active, p_.size());
-  density_phase(owned);
-  force_phase(owned);
+  density_phase(domain_.owned_subset(stepper_.density_set(p_, tree_, active), p_.size()));
+  force_phase(domain_.owned_subset(active, p_.size()));
 }
 
 // New steps (bins, limiter, opening kicks) of the particles active now, on every rank alike.

@@ -152,14 +152,6 @@ InjectionShape parse_injection_shape(std::string_view name) {
       fmt::format("unknown InjectionShape '{}' (valid: tophat, kernel)", name));
 }
 
-std::vector<std::uint32_t> nearest_particles(const Particles& p, const Box& box,
-                                             const std::array<double, 3>& x, std::size_t count) {
-  const std::vector<Rank> ranks = sorted_ranks(p, box, x, count);
-  std::vector<std::uint32_t> nearest(count);
-  for (std::size_t k = 0; k < count; ++k) nearest[k] = ranks[k].index;
-  return nearest;
-}
-
 InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& box,
                               const Injection& inj, const std::function<void()>& update_density) {
   const std::vector<Rank> ranks = sorted_ranks(p, box, inj.centre, inj.count);

@@ -1,5 +1,6 @@
 #include "psph/io/gadget_binary.hpp"
 
+#include <cctype>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -44,6 +45,9 @@ std::string read_label(RecordReader& in, const std::string& after) {
                                        label_marker));
   std::string name(label.data(), 4);
   name.erase(name.find_last_not_of(std::string(" \0", 2)) + 1);
+  // Quoted in one-line messages: no control bytes.
+  for (char& c : name)
+    if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
   return name;
 }
 

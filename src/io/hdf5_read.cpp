@@ -1,5 +1,9 @@
 #include "psph/io/hdf5_read.hpp"
 
+#include <limits>
+#include <new>
+#include <stdexcept>
+
 #include "psph/core/error.hpp"
 
 namespace psph::h5 {
@@ -38,6 +42,17 @@ Table shape_of(const Dataset& dset, const std::string& file, const std::string& 
 H5T_class_t type_class_of(const Dataset& dset) {
   const Datatype type(H5Dget_type(dset.get()));
   return H5Tget_class(type.get());
+}
+
+// n zero values; InputError when they cannot be held (a corrupt file may declare any size).
+template <class T>
+std::vector<T> allocate(hsize_t n, const std::string& file, const std::string& path) {
+  try {
+    return std::vector<T>(n);
+  } catch (const std::length_error&) {
+  } catch (const std::bad_alloc&) {
+  }
+  fail(file, path, std::to_string(n) + " values declared: more than memory can hold");
 }
 
 void read_into(const Dataset& dset, hid_t memory_type, void* data, const std::string& file,
@@ -83,13 +98,19 @@ Table read_table(const Location& group, const std::string& name) {
   const Dataset dset = open_dataset(group, name);
   if (!is_number_class(type_class_of(dset))) fail(group.file, path, "does not hold numbers");
   Table t = shape_of(dset, group.file, path);
-  t.values.resize(t.rows * t.cols);
+  if (t.cols != 0 && t.rows > std::numeric_limits<hsize_t>::max() / t.cols)
+    fail(group.file, path, "declared size overflows");
+  t.values = allocate<double>(t.rows * t.cols, group.file, path);
   if (!t.values.empty()) read_into(dset, H5T_NATIVE_DOUBLE, t.values.data(), group.file, path);
   return t;
 }
 
 hsize_t rows_of(const Location& group, const std::string& name) {
   return shape_of(open_dataset(group, name), group.file, group.child(name)).rows;
+}
+
+Table table_shape(const Location& group, const std::string& name) {
+  return shape_of(open_dataset(group, name), group.file, group.child(name));
 }
 
 std::vector<std::uint64_t> read_unsigned(const Location& group, const std::string& name) {
@@ -100,11 +121,11 @@ std::vector<std::uint64_t> read_unsigned(const Location& group, const std::strin
   if (shape.cols != 1) fail(group.file, path, "expected a rank-1 dataset");
   const Datatype type(H5Dget_type(dset.get()));
   if (H5Tget_sign(type.get()) == H5T_SGN_NONE) {
-    std::vector<std::uint64_t> values(shape.rows);
+    std::vector<std::uint64_t> values = allocate<std::uint64_t>(shape.rows, group.file, path);
     if (!values.empty()) read_into(dset, H5T_NATIVE_UINT64, values.data(), group.file, path);
     return values;
   }
-  std::vector<std::int64_t> signed_values(shape.rows);
+  std::vector<std::int64_t> signed_values = allocate<std::int64_t>(shape.rows, group.file, path);
   if (!signed_values.empty())
     read_into(dset, H5T_NATIVE_INT64, signed_values.data(), group.file, path);
   for (const std::int64_t v : signed_values)

@@ -42,6 +42,13 @@ std::optional<std::array<double, 3>> read_box_size(const h5::Location& h) {
   return L;
 }
 
+// A particle count stored as a number of any type: a whole number in [0, 2^64), else InputError.
+std::uint64_t to_count(const h5::Location& h, const char* name, double x) {
+  if (!(x >= 0.0 && x < 0x1p64 && x == std::floor(x)))
+    fail(h.file, h.attribute(name), fmt::format("{} is not a particle count", x));
+  return static_cast<std::uint64_t>(x);
+}
+
 // Per-type counts: the largest of NumPart_ThisFile and NumPart_Total + 2^32 NumPart_Total_HighWord.
 std::vector<std::uint64_t> read_counts(const h5::Location& h) {
   std::vector<std::uint64_t> counts(max_types, 0);
@@ -49,10 +56,8 @@ std::vector<std::uint64_t> read_counts(const h5::Location& h) {
     const auto low = optional_attribute(h, name);
     const auto high = high_name ? optional_attribute(h, high_name) : std::nullopt;
     for (std::size_t k = 0; low && k < std::min<std::size_t>(low->size(), max_types); ++k) {
-      const double hi = high && k < high->size() ? (*high)[k] : 0.0;
-      if ((*low)[k] < 0.0 || hi < 0.0) fail(h.file, h.attribute(name), "negative particle count");
-      counts[k] = std::max(counts[k], static_cast<std::uint64_t>((*low)[k]) +
-                                          (static_cast<std::uint64_t>(hi) << 32));
+      const std::uint64_t hi = high && k < high->size() ? to_count(h, high_name, (*high)[k]) : 0;
+      counts[k] = std::max(counts[k], to_count(h, name, (*low)[k]) + (hi << 32));
     }
   };
   merge("NumPart_ThisFile", nullptr);
@@ -69,12 +74,12 @@ IcHeader read_ic_header(const h5::Location& root) {
     fail(h.file, h.attribute("NumFilesPerSnapshot"),
          fmt::format("{} files; psph reads single-file ICs only", (*files)[0]));
   IcHeader header;
-  header.count_of_type = read_counts(h);  // first: it rejects negative counts
+  header.count_of_type = read_counts(h);
   if (const auto table = optional_attribute(h, "MassTable")) header.mass_table0 = (*table)[0];
   if (const auto flag = optional_attribute(h, "Flag_Entropy_ICs")) header.entropy_flag = (*flag)[0] != 0;
   if (const auto t = optional_attribute(h, "Time")) header.time = (*t)[0];
   if (const auto n = optional_attribute(h, "NumPart_ThisFile"))
-    header.num_gas = static_cast<std::uint64_t>((*n)[0]);
+    header.num_gas = to_count(h, "NumPart_ThisFile", (*n)[0]);
   header.box_size = read_box_size(h);
   return header;
 }

@@ -59,13 +59,15 @@ std::optional<std::string> first_present(const h5::Location& gas,
 std::vector<double> read_field(const h5::Location& gas, const std::string& name, hsize_t cols,
                                const Ids& ids) {
   const std::string path = gas.child(name);
-  h5::Table t = h5::read_table(gas, name);
+  // The shape is checked before the read: a small file may declare a huge sparse dataset.
+  h5::Table t = h5::table_shape(gas, name);
   if (t.cols != cols)
     fail(gas.file, path, fmt::format("shape ({}, {}); expected (N{})", t.rows, t.cols,
                                      cols == 1 ? "" : ", 3"));
   if (t.rows != ids.size())
     fail(gas.file, path, fmt::format("{} rows, but {} has {}", t.rows, gas.child("ParticleIDs"),
                                      ids.size()));
+  t = h5::read_table(gas, name);
   for (std::size_t k = 0; k < t.values.size(); ++k)
     if (!std::isfinite(t.values[k]))
       fail(gas.file, path, fmt::format("non-finite value {} for particle ID {}", t.values[k],

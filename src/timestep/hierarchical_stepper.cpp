@@ -1,12 +1,14 @@
 #include "psph/timestep/hierarchical_stepper.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
 
 #include <fmt/format.h>
 
 #include "psph/core/error.hpp"
 #include "psph/hydro/leapfrog.hpp"
+#include "psph/hydro/parallel_threshold.hpp"
 #include "psph/timestep/step_kicks.hpp"
 #include "psph/timestep/timestep_criteria.hpp"
 
@@ -70,6 +72,26 @@ double HierarchicalStepper::drift_to_next(Particles& p, HydroSolver& hydro) {
   hydro.predict(p, all_, dt);
   now_ = next;
   return dt;
+}
+
+std::vector<std::uint32_t> HierarchicalStepper::density_set(
+    const Particles& p, const Octree& tree, std::span<const std::uint32_t> active) const {
+  if (active.size() == p.size()) return {active.begin(), active.end()};
+  std::vector<std::uint8_t> in_set(p.size(), 0);
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = active[k];
+    tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
+                            [&](std::uint32_t j, double, double, double, double) {
+                              std::atomic_ref<std::uint8_t>(in_set[j]).store(
+                                  1, std::memory_order_relaxed);
+                            });
+  }
+  std::vector<std::uint32_t> set;
+  for (std::size_t j = 0; j < in_set.size(); ++j)
+    if (in_set[j]) set.push_back(static_cast<std::uint32_t>(j));
+  return set;
 }
 
 void HierarchicalStepper::finish_steps(Particles& p, HydroSolver& hydro,

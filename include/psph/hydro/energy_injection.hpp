@@ -8,8 +8,8 @@
 //   A formulations: A_k += lambda (gamma - 1) e_k / (m_k rho_bar_k^(gamma-1)), with lambda solved
 //   (GSL Brent) so that E_th rises by exactly E. For density-entropy lambda = 1 (rho does not
 //   depend on A); for pressure-entropy the new A_k also raise the kernel pressures
-//   P_i^(1/gamma) = y_i = sum_j m_j A_j^(1/gamma) W_ij of the neighbours, and lambda < 1 accounts
-//   for it. Neighbours keep their A.
+//   P_i^(1/gamma) = y_i = sum_j m_j A_j^(1/gamma) W_ij of the neighbours and lower their own
+//   rho_bar, which lambda != 1 accounts for. Neighbours keep their A.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -40,14 +40,12 @@ struct InjectionResult {
   int density_updates = 0;
 };
 
-// The count particles nearest x (minimum image in a periodic box), nearest first. Distances
-// equal to 1e-12 of the box diagonal tie and go to the smaller max-norm offset, then the smaller
-// ID, so that a lattice around a symmetry point gives a symmetric set (the central 4^3 cube of a
-// cell-centred cubic lattice for 64 around a cell corner). Throws InputError if count > size.
-std::vector<std::uint32_t> nearest_particles(const Particles& p, const Box& box,
-                                             const std::array<double, 3>& x, std::size_t count);
-
-// Adds inj.energy as described above. The density fields must describe the current state on
+// Adds inj.energy as described above to the inj.count particles nearest inj.centre (minimum
+// image in a periodic box). Distances equal to 1e-12 of the box diagonal tie and go to the
+// smaller max-norm offset, then the smaller ID, so that a lattice around a symmetry point gives a
+// symmetric set (the central 4^3 cube of a cell-centred cubic lattice for 64 around a cell
+// corner). Throws InputError if inj.count exceeds the particle count, or if no particle lies
+// beyond them for the kernel shape. The density fields must describe the current state on
 // entry; update_density() must run the density loop on every particle (tree and sharing are the
 // caller's business). They describe the heated state on return. Throws RunError if the solve for
 // lambda does not converge.

@@ -29,6 +29,9 @@ Table read_table(const Location& group, const std::string& name);
 // Number of rows (first dimension) of a dataset.
 hsize_t rows_of(const Location& group, const std::string& name);
 
+// rows and cols of a dataset of rank 1 or 2, without reading it (values stay empty).
+Table table_shape(const Location& group, const std::string& name);
+
 // A rank-1 integer dataset whose values are all non-negative.
 std::vector<std::uint64_t> read_unsigned(const Location& group, const std::string& name);
 

@@ -9,7 +9,8 @@
 // Use per segment [t0, t1], with forces of every particle known at t0:
 //   begin_segment(t0, t1); start_steps(all)
 //   while (!segment_done()) {
-//     drift_to_next(); [tree; density and forces of active()]; finish_steps(active);
+//     drift_to_next(); [tree; density of density_set(active()), forces of active()];
+//     finish_steps(active);
 //     if (!segment_done()) start_steps(active);
 //   }
 // At the segment end every particle has been kicked to t1: the state is synchronised.
@@ -37,7 +38,6 @@ class HierarchicalStepper {
   void begin_segment(double t0, double t1);
   bool segment_done() const { return now_ == Timeline::ticks; }
   double time() const { return timeline_.time(now_); }
-  const Timeline& timeline() const { return timeline_; }
   Tick now() const { return now_; }
   const ParticleSteps& steps() const { return steps_; }
   // Reorder the step state like Particles::permute(order).
@@ -51,6 +51,14 @@ class HierarchicalStepper {
   double drift_to_next(Particles& p, HydroSolver& hydro);
   // The particles whose steps end now, in increasing index order.
   std::vector<std::uint32_t> active() const { return steps_.active_at(now_); }
+  // `active` and every particle they interact with in the force loop (r < max(h_i, h_j), on
+  // the tree built at the current positions), in increasing index order: the particles whose
+  // density fields the forces read. Recomputing them, rather than using the drifted kernel sums
+  // of inactive neighbours, keeps the pressure of a neighbour consistent with its neighbours'
+  // current thermal state: in the pressure formulations P_j depends on them (Sedov 32^3,
+  // pressure-energy: |dE/E| 1.4e-3 with drifted sums, 3.6e-4 recomputed).
+  std::vector<std::uint32_t> density_set(const Particles& p, const Octree& tree,
+                                         std::span<const std::uint32_t> active) const;
   // Closing half kicks of `active` (after their density and forces at the current time); their
   // predictions and density fields then describe the kicked state.
   void finish_steps(Particles& p, HydroSolver& hydro, std::span<const std::uint32_t> active);

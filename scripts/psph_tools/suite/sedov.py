@@ -29,10 +29,11 @@ SCHEMES = {
 }
 
 
-def sedov_ic_writer(n, num_ngb):
-    """A function writing the make_sedov.py blast on an n^3 lattice to a path."""
+def sedov_ic_writer(n, num_ngb, energy_erg):
+    """A function writing the make_sedov.py blast on an n^3 lattice (hot spot of energy_erg; 0
+    when psph injects the energy itself) to a path."""
     def write(path):
-        ic = make_sedov.sedov_particles(n, num_ngb=num_ngb)
+        ic = make_sedov.sedov_particles(n, energy_erg=energy_erg, num_ngb=num_ngb)
         write_ic(path, ic["pos"], ic["vel"], ic["mass"], ic["u"], ic["box"], ic["h"])
     return write
 
@@ -58,7 +59,9 @@ class Sedov(Problem):
     def runs(self, size, formulations):
         params = {k: v for k, v in read_param_file(PARAM_FILE).items()
                   if k not in ("InitCondFile", "OutputDir")}
-        writer = sedov_ic_writer(make_sedov.SIZES[size], float(params.get("DesNumNgb", 32)))
+        # params/sedov.param either injects E at TimeBegin (InjectionEnergy: cold IC) or not.
+        hot_spot = 0.0 if "InjectionEnergy" in params else ENERGY_ERG
+        writer = sedov_ic_writer(make_sedov.SIZES[size], float(params.get("DesNumNgb", 32)), hot_spot)
         return [RunSpec(label, writer, {**params, **scheme}) for label, scheme in SCHEMES.items()
                 if scheme["SphFormulation"] in formulations]
 
