@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "psph/app/state_check.hpp"
 #include "psph/core/error.hpp"
 #include "psph/hydro/energy_injection.hpp"
 #include "psph/hydro/leapfrog.hpp"
@@ -137,12 +138,13 @@ void Simulation::run_segment() {
     build_tree(step_ % reorder_interval == 0);
     const std::vector<std::uint32_t> active = stepper_.active();
     compute_hydro(active);
-    // (the per-step check of the active particles' state goes here)
     timers_.time("kick", [&] { stepper_.finish_steps(p_, *hydro_, active); });
     ++step_;
     particle_updates_ += static_cast<long long>(active.size());
     if (stepper_.segment_done()) density_phase(owned_all_);
     log_step(dt, std::chrono::duration<double>(clock::now() - step_start).count(), active.size());
+    // NaN/Inf or non-positive h, m, A, u stop the run naming step, particle and field.
+    domain_.collectively([&] { check_particle_state(p_, active, step_, time_); });
     if (!stepper_.segment_done()) start_steps(active);
   }
   write_snapshot();
@@ -177,9 +179,9 @@ void Simulation::write_snapshot() {
 }
 
 void Simulation::log_step(double dt, double step_wall, std::size_t active) {
+  update_thermal_bookkeeping(p_, setup_.hydro);  // on every rank: the state stays replicated
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
-  update_thermal_bookkeeping(p_, setup_.hydro);
   log_->append(step_, time_, dt, conserved_totals(p_, setup_.hydro));
   if (step_ > 0)
     fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
