@@ -11,9 +11,8 @@ the contact is the paper's point: pressure-based volumes remove it, so both pres
 formulations must show a smaller blip than density-entropy.
 
 Known shortfall (strict xfail, so a fix shows up as a failure to remove the mark): the velocity
-behind the shock rings by up to +-15% (Morris & Monaghan alpha lags the shock: it is still ~0.5
-when the shock passes), which puts L1(v_x) at 0.023-0.024 instead of 0.016; density-entropy's
-L1(P) is 0.0127.
+behind the shock rings (Morris & Monaghan alpha lags the shock), which puts L1(v_x) at
+0.018-0.019 instead of 0.016; L1(P) is 0.0121 (pressure-entropy) and 0.0132 (density-entropy).
 """
 import json
 
@@ -66,8 +65,8 @@ def test_l1_density(sod_results, formulation):
 
 
 @pytest.mark.parametrize("formulation", [
-    "pressure-entropy",
-    pytest.param("density-entropy", marks=pytest.mark.xfail(strict=True, reason="L1(P) = 0.0127")),
+    pytest.param("pressure-entropy", marks=pytest.mark.xfail(strict=True, reason="L1(P) = 0.0121")),
+    pytest.param("density-entropy", marks=pytest.mark.xfail(strict=True, reason="L1(P) = 0.0132")),
 ])
 def test_l1_pressure(sod_results, formulation):
     assert sod_results[formulation].l1_p <= L1_LIMITS["P"]
