@@ -21,6 +21,7 @@ from psph_tools.conservation import energy_error, load_conservation
 from psph_tools.profiles import radial_distance, shock_radius
 from psph_tools.sedov import SedovBlast
 from psph_tools.snapshot import load_snapshot
+from psph_tools.suite.problem import physics_parameters
 from psph_tools.units import GADGET_UNITS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -29,13 +30,8 @@ BLAST_ERG = 6.78e53
 
 
 def sedov_parameters():
-    """params/sedov.param as key -> value (comments dropped), without the file locations."""
-    values = {}
-    for line in (ROOT / "params" / "sedov.param").read_text().splitlines():
-        words = line.split("%")[0].split()
-        if len(words) >= 2 and words[0] not in ("InitCondFile", "OutputDir"):
-            values[words[0]] = " ".join(words[1:])
-    return values
+    """params/sedov.param as key -> value, without the file locations."""
+    return physics_parameters(ROOT / "params" / "sedov.param")
 
 
 @pytest.fixture(scope="module")

@@ -20,21 +20,12 @@ import pytest
 
 from psph_tools.snapshot import load_snapshot
 from psph_tools.sod import sod_metrics
+from psph_tools.suite.problem import physics_parameters
 
 PARAMS_FILE = "params/sod.param"
 GAMMA = 5.0 / 3.0
 L1_LIMITS = {"rho": 0.012, "v_x": 0.016, "P": 0.012}
 FORMULATIONS = ("pressure-entropy", "density-entropy", "pressure-energy")
-
-
-def sod_params(root):
-    """The keys of params/sod.param except the file locations."""
-    params = {}
-    for line in (root / PARAMS_FILE).read_text().splitlines():
-        words = line.split("%")[0].split()
-        if len(words) >= 2 and words[0] not in ("InitCondFile", "OutputDir"):
-            params[words[0]] = " ".join(words[1:])
-    return params
 
 
 @pytest.fixture(scope="module")
@@ -49,7 +40,7 @@ def sod_results(tmp_path_factory, run_psph):
     for formulation in FORMULATIONS:
         run_dir = work / formulation
         run_dir.mkdir()
-        params = dict(sod_params(ROOT), SphFormulation=formulation, TimeBetSnapshot=0)
+        params = dict(physics_parameters(ROOT / PARAMS_FILE), SphFormulation=formulation, TimeBetSnapshot=0)
         out = run_psph(run_dir, ic, threads=2, **params)
         results[formulation] = sod_metrics(load_snapshot(out / "snapshot_001.hdf5"), GAMMA)
     print(json.dumps({f: m.__dict__ for f, m in results.items()}, indent=1))

@@ -75,3 +75,8 @@ def read_param_file(path):
         if words:
             params[words[0]] = " ".join(words[1:])
     return params
+
+
+def physics_parameters(path):
+    """read_param_file without the file locations (InitCondFile, OutputDir), which a run sets."""
+    return {k: v for k, v in read_param_file(path).items() if k not in ("InitCondFile", "OutputDir")}

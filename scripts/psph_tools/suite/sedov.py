@@ -8,7 +8,7 @@ error dE/E of conservation.txt."""
 from psph_tools.conservation import energy_error
 from psph_tools.snapshot import choose_gamma, load_snapshot
 from psph_tools.suite import paths
-from psph_tools.suite.problem import Problem, RunSpec, read_param_file
+from psph_tools.suite.problem import Problem, RunSpec, physics_parameters
 
 import make_sedov  # noqa: E402  (ics/)
 import plot_sedov  # noqa: E402  (scripts/)
@@ -57,8 +57,7 @@ class Sedov(Problem):
     default_formulations = ("density-entropy", "pressure-energy", "pressure-entropy", "morris96")
 
     def runs(self, size, formulations):
-        params = {k: v for k, v in read_param_file(PARAM_FILE).items()
-                  if k not in ("InitCondFile", "OutputDir")}
+        params = physics_parameters(PARAM_FILE)
         # params/sedov.param either injects E at TimeBegin (InjectionEnergy: cold IC) or not.
         hot_spot = 0.0 if "InjectionEnergy" in params else ENERGY_ERG
         writer = sedov_ic_writer(make_sedov.SIZES[size], float(params.get("DesNumNgb", 32)), hot_spot)

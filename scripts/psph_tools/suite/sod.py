@@ -5,7 +5,7 @@ scripts/plot_sod.py and the measures of psph_tools.sod: L1 errors of rho, v_x, P
 import numpy as np
 
 from psph_tools.suite import paths
-from psph_tools.suite.problem import Problem, RunSpec, read_param_file
+from psph_tools.suite.problem import Problem, RunSpec, physics_parameters
 from psph_tools.snapshot import choose_gamma, load_snapshot
 from psph_tools.sod import sod_metrics, star_regions
 
@@ -55,8 +55,7 @@ class Sod(Problem):
     default_formulations = ("pressure-entropy", "density-entropy", "pressure-energy")
 
     def runs(self, size, formulations):
-        params = {k: v for k, v in read_param_file(PARAM_FILE).items()
-                  if k not in ("InitCondFile", "OutputDir")}
+        params = physics_parameters(PARAM_FILE)
         writer = sod_ic_writer(make_sod.SIZES[size], float(params.get("DesNumNgb", 32)))
         return [RunSpec(f, writer, {**params, "SphFormulation": f}) for f in formulations]
 
