@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "psph/core/particles.hpp"
+#include "psph/io/initial_conditions.hpp"
 #include "psph/io/snapshot_info.hpp"
 
 namespace psph::test {
@@ -152,6 +153,24 @@ inline bool bitwise_equal(const std::vector<double>& a, const std::vector<double
   for (std::size_t i = 0; i < a.size(); ++i)
     if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
   return true;
+}
+
+// A snapshot read back as initial conditions carries every written field bit for bit, u as the
+// thermal variable (Flag_Entropy_ICs = 0), and the box and time of the header.
+inline void expect_ic_round_trip(const InitialConditions& ic, const Particles& p,
+                                 const SnapshotInfo& info) {
+  EXPECT_EQ(ic.particles.id, p.id);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_TRUE(bitwise_equal(ic.particles.pos[c], p.pos[c]));
+    EXPECT_TRUE(bitwise_equal(ic.particles.vel[c], p.vel[c]));
+  }
+  EXPECT_TRUE(bitwise_equal(ic.particles.mass, p.mass));
+  EXPECT_TRUE(bitwise_equal(ic.particles.h, p.h));
+  EXPECT_TRUE(bitwise_equal(ic.particles.internal_energy, p.internal_energy));
+  EXPECT_EQ(ic.thermal, ThermalVariable::energy);
+  ASSERT_TRUE(ic.box_size && ic.time);
+  EXPECT_EQ(*ic.box_size, info.box.size);
+  EXPECT_EQ(*ic.time, info.time);
 }
 
 }  // namespace psph::test

@@ -52,19 +52,8 @@ TEST_F(SnapshotIo, RoundTripThroughIcReaderIsBitwise) {
   const SnapshotInfo info = test_info();
   write_snapshot(dir_ / "snap.hdf5", p, info);
   const InitialConditions ic = read_initial_conditions((dir_ / "snap.hdf5").string());
-  EXPECT_EQ(ic.particles.id, p.id);
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_TRUE(bitwise_equal(ic.particles.pos[c], p.pos[c]));
-    EXPECT_TRUE(bitwise_equal(ic.particles.vel[c], p.vel[c]));
-  }
-  EXPECT_TRUE(bitwise_equal(ic.particles.mass, p.mass));
-  EXPECT_TRUE(bitwise_equal(ic.particles.h, p.h));
-  EXPECT_TRUE(bitwise_equal(ic.particles.internal_energy, p.internal_energy));
-  EXPECT_EQ(ic.thermal, ThermalVariable::energy);  // Flag_Entropy_ICs = 0
+  expect_ic_round_trip(ic, p, info);
   EXPECT_TRUE(ic.has_smoothing_length);
-  ASSERT_TRUE(ic.box_size && ic.time);
-  EXPECT_EQ(*ic.box_size, info.box.size);
-  EXPECT_EQ(*ic.time, info.time);
 }
 
 TEST_F(SnapshotIo, DerivedFieldsAreStoredBitwise) {
