@@ -115,41 +115,45 @@ HydroConfig strongly_viscous(const Scheme& s) {
   return cfg;
 }
 
-// Viscous heating converted into dA/dt with the formulation's own rho_bar must balance the
-// kinetic loss: the same second-order behaviour as without viscosity.
-TEST(HydroEnergyViscous, DensityEntropy) {
-  const Scheme s{SphFormulation::density_entropy, SmoothingLengthWeight::same,
-                 "viscous_density_entropy_same"};
-  expect_second_order(energy_errors(strongly_viscous(s), s.name));
-}
-
-TEST(HydroEnergyViscous, PressureEntropy) {
-  const Scheme s{SphFormulation::pressure_entropy, SmoothingLengthWeight::number,
-                 "viscous_pressure_entropy_number"};
-  expect_second_order(energy_errors(strongly_viscous(s), s.name));
-}
-
-// Conduction (ArtCondScheme price08) on top: its heat, converted into dA/dt like the viscous
-// heating, must leave the same second-order energy error (the pair exchange itself is exact:
-// test_hydro_conduction.cpp). The sound wave's +-20% thermal variation is not in pressure
-// balance, so the signal velocity sqrt(|P_i - P_j| / rho_ij) is non-zero and conduction acts.
 HydroConfig viscous_and_conducting(const Scheme& s) {
   HydroConfig cfg = strongly_viscous(s);
   cfg.conduction = {.scheme = ConductionScheme::price08, .alpha = 1.0};
   return cfg;
 }
 
-TEST(HydroEnergyConductive, DensityEntropy) {
-  const Scheme s{SphFormulation::density_entropy, SmoothingLengthWeight::number,
-                 "conductive_density_entropy_number"};
-  expect_second_order(energy_errors(viscous_and_conducting(s), s.name));
+// Viscous heating converted into dA/dt with the formulation's own rho_bar must balance the
+// kinetic loss: the same second-order behaviour as without viscosity.
+class HydroEnergyViscous : public testing::TestWithParam<Scheme> {};
+
+TEST_P(HydroEnergyViscous, HeatingBalancesKineticLoss) {
+  expect_second_order(energy_errors(strongly_viscous(GetParam()), GetParam().name));
 }
 
-TEST(HydroEnergyConductive, PressureEntropy) {
-  const Scheme s{SphFormulation::pressure_entropy, SmoothingLengthWeight::number,
-                 "conductive_pressure_entropy_number"};
-  expect_second_order(energy_errors(viscous_and_conducting(s), s.name));
+INSTANTIATE_TEST_SUITE_P(
+    EntropySchemes, HydroEnergyViscous,
+    testing::Values(Scheme{SphFormulation::density_entropy, SmoothingLengthWeight::same,
+                           "viscous_density_entropy_same"},
+                    Scheme{SphFormulation::pressure_entropy, SmoothingLengthWeight::number,
+                           "viscous_pressure_entropy_number"}),
+    scheme_name);
+
+// Conduction (ArtCondScheme price08) on top: its heat, converted into dA/dt like the viscous
+// heating, must leave the same second-order energy error (the pair exchange itself is exact:
+// test_hydro_conduction.cpp). The sound wave's +-20% thermal variation is not in pressure
+// balance, so the signal velocity sqrt(|P_i - P_j| / rho_ij) is non-zero and conduction acts.
+class HydroEnergyConductive : public testing::TestWithParam<Scheme> {};
+
+TEST_P(HydroEnergyConductive, HeatingBalancesKineticLoss) {
+  expect_second_order(energy_errors(viscous_and_conducting(GetParam()), GetParam().name));
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    EntropySchemes, HydroEnergyConductive,
+    testing::Values(Scheme{SphFormulation::density_entropy, SmoothingLengthWeight::number,
+                           "conductive_density_entropy_number"},
+                    Scheme{SphFormulation::pressure_entropy, SmoothingLengthWeight::number,
+                           "conductive_pressure_entropy_number"}),
+    scheme_name);
 
 }  // namespace
 }  // namespace psph::test
