@@ -14,7 +14,9 @@ the layers the two then grow in phase).
 Particles sit on lattices of equal mass: the dense phase on a BCC lattice and the light phase on
 a cubic lattice of the same cell (exactly half the number density; the two match plane by plane
 at the interface, which a BCC light phase of cell 2^(1/3) does not: that raised the v_y noise
-at the interfaces from ~3 to ~6-10 km/s at ci, docs/kh.md). With the cubic spline these
+at the interfaces from ~3 to ~6-10 km/s at ci with the cubic spline, docs/kh.md). layout =
+"bcc" puts the light phase on a BCC lattice too: with the Wendland C2 kernel at 100 neighbours
+the seeded mode grows faster on it (0.83 of linear against 0.76 for BCC / cubic, docs/kh.md). With the cubic spline these
 lattices are unstable at the paper's 32 neighbours: 0.5 km/s of random velocities on a periodic
 block at the ci spacing grow to ~5 km/s (the size of the seed) within 0.4 tau_KH, for BCC at 32
 and 40 and cubic at 32-48 neighbours, not for BCC at 48 or 64 (docs/kh.md). The paper's run has
@@ -57,6 +59,7 @@ from psph_tools.kh import kh_timescale  # noqa: E402
 
 BOX = (256.0, 256.0, 16.0)
 SIZE_FRACTION = {"ci": 0.05, "small": 0.25, "paper": 1.0}  # of each variant's paper count
+LAYOUTS = ("lattice", "bcc", "glass")
 
 
 @dataclass(frozen=True)
@@ -74,7 +77,7 @@ class KhSetup:
     gamma: float = 5.0 / 3.0
     box: tuple = BOX
     seed: str = "wengen"           # "wengen" (v_y only) or "eigenmode" (see eigenmode_seed)
-    layout: str = "lattice"        # "lattice" (phase_lattices) or "glass" (phase_glasses)
+    layout: str = "lattice"        # "lattice" or "bcc" (phase_lattices), "glass" (phase_glasses)
 
     @property
     def rho_dense(self):
@@ -111,15 +114,17 @@ def setup_for(variant, size):
 
 
 def phase_lattices(setup):
-    """Dense (BCC) and light (cubic) lattice points. With m_d = mass_ratio m_l the number
-    densities are n_d = contrast / mass_ratio * n_l; the total count fixes n_l, and the dense
-    cells are those nearest to that ratio (lattice.cells_for_count)."""
+    """Dense (BCC) and light lattice points: cubic for layout "lattice", BCC for "bcc". With
+    m_d = mass_ratio m_l the number densities are n_d = contrast / mass_ratio * n_l; the total
+    count fixes n_l, and the dense cells are those nearest to that ratio
+    (lattice.cells_for_count)."""
     lx, ly, lz = setup.box
     half = lx * 0.5 * ly * lz  # each phase fills half the box
     ratio = setup.contrast / setup.mass_ratio
     n_light = setup.particles / (half * (1.0 + ratio))
     y1, y2 = setup.interfaces
-    light = fill_region((0.0, y2, 0.0), (lx, y2 + ly - (y2 - y1), lz), n_light, "cubic")
+    light_kind = "bcc" if setup.layout == "bcc" else "cubic"
+    light = fill_region((0.0, y2, 0.0), (lx, y2 + ly - (y2 - y1), lz), n_light, light_kind)
     dense = fill_region((0.0, y1, 0.0), (lx, y2, lz), None, "bcc", count=ratio * light.shape[0])
     return dense, wrap_into_box(light, setup.box), half
 
@@ -227,8 +232,9 @@ def parse_args(argv):
     p.add_argument("--num-ngb", type=float, default=32.0, help="neighbour number of the run (h guess)")
     p.add_argument("--seed", choices=("wengen", "eigenmode"), default="wengen",
                    help="v_y only (Wengen, default) or the growing vortex-sheet mode")
-    p.add_argument("--layout", choices=("lattice", "glass"), default="lattice",
-                   help="BCC lattices (default) or tiled psph glasses (ics/make_glass.py; runs psph once)")
+    p.add_argument("--layout", choices=LAYOUTS, default="lattice",
+                   help="BCC dense / cubic light lattices (lattice, default), BCC / BCC (bcc), or "
+                        "tiled psph glasses (glass: ics/make_glass.py; runs psph once)")
     p.add_argument("--thermal", choices=("entropy", "u"), default="entropy",
                    help="write A (Entropy, default) or u (InternalEnergy; for pressure-energy)")
     return p.parse_args(argv)

@@ -143,3 +143,32 @@ def test_eigenmode_seed_moves_the_interface_with_the_kinematic_condition():
     pos[:, 1] = 192.0
     _, v_upper = make_kh.eigenmode_seed(setup, pos, np.ones(x.size, bool))
     np.testing.assert_allclose(v_upper[:, 1], v_dense[:, 1], atol=1e-12 * setup.shear)
+
+
+
+def grid_ratio(points):
+    """prod over axes of the number of distinct coordinate values, over the number of points:
+    1 for a (rectangular) cubic lattice, 4 for a BCC one (two interleaved cubic lattices offset
+    by half a cell on every axis: twice the distinct values per axis, twice the points)."""
+    distinct = [np.unique(np.round(points[:, a], 9)).size for a in range(3)]
+    return np.prod(distinct) / points.shape[0]
+
+
+@pytest.mark.parametrize("layout, light_ratio", [("lattice", 1.0), ("bcc", 4.0)])
+def test_layouts_put_the_light_phase_on_a_cubic_or_bcc_lattice(layout, light_ratio):
+    setup = replace(make_kh.setup_for("wengen", "ci"), layout=layout)
+    ic = make_kh.kh_particles(setup)
+    dense, light = phases(ic, setup)
+    # Exact counts of lattice planes (coordinates rounded to 1e-9 kpc, far below roundoff of
+    # the cell arithmetic being ~1e-13 kpc and far above it).
+    assert grid_ratio(ic["pos"][dense]) == 4.0
+    assert grid_ratio(ic["pos"][light]) == light_ratio
+    # Each phase has its density exactly (roundoff), at one pressure; equal masses to the
+    # rounding of whole BCC cells in each phase (cells 2^(1/3) apart: measured 2e-4 at ci, 1%).
+    half = 0.5 * np.prod(setup.box)
+    assert np.sum(ic["mass"][dense]) / half == pytest.approx(setup.rho_dense, rel=1e-12)
+    assert np.sum(ic["mass"][light]) / half == pytest.approx(setup.rho_light, rel=1e-12)
+    np.testing.assert_allclose(ic["entropy"] * np.where(dense, setup.rho_dense, setup.rho_light)
+                               ** setup.gamma, setup.pressure, rtol=1e-12)
+    assert ic["mass_ratio"] == pytest.approx(1.0, rel=0.01 if layout == "bcc" else 1e-12)
+    assert ic["pos"].shape[0] == pytest.approx(setup.particles, rel=0.1)

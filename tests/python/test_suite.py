@@ -1,5 +1,5 @@
 """scripts/suite: progress parsing, metrics/index writing, every problem's ICs and parameters
-accepted by psph at size ci, and `scripts/suite sod --size ci` end to end."""
+accepted by psph at size ci, resuming a killed run, and `scripts/suite sod --size ci` end to end."""
 
 import io
 import json
@@ -7,6 +7,7 @@ import os
 import subprocess
 from dataclasses import replace
 
+import h5py
 import numpy as np
 import pytest
 
@@ -14,7 +15,8 @@ from conftest import ROOT, psph_binary
 from psph_tools.suite import cli
 from psph_tools.suite.progress import ProgressBar, format_seconds, parse_step
 from psph_tools.suite.report import json_safe, write_index, write_metrics
-from psph_tools.suite.runner import mpirun_command, run
+from psph_tools.suite.runner import mpirun_command, prepare, run, run_state
+from test_restart import kill_all, wait_for_step
 
 
 def test_parse_step_reads_psph_step_lines():
@@ -87,6 +89,46 @@ def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
         metrics, figures = problem.analyse([result], tmp_path)
         assert all((tmp_path / f).stat().st_size > 5000 for f in figures)
         assert spec.label in metrics["runs"]
+
+
+def datasets(path):
+    """Every dataset of an HDF5 file by name (the header's attributes hold no state)."""
+    out = {}
+    with h5py.File(path) as f:
+        f.visititems(lambda name, obj: out.update({name: obj[...]}) if isinstance(obj, h5py.Dataset) else None)
+    return out
+
+
+def test_resume_continues_a_killed_run_and_keeps_a_finished_one(tmp_path):
+    # Sod ci on 1 rank with a restart set every 10 steps, SIGKILLed (psph and mpirun) after
+    # step 25: the resumed run must end with the snapshots of an uninterrupted run bit for bit
+    # (psph is deterministic on 1 rank, docs/reliability.md), and a finished run is not rerun.
+    spec = cli.PROBLEMS["sod"]().runs("ci", ("pressure-entropy",))[0]
+    spec = replace(spec, params={**spec.params, "RestartEveryNSteps": 10})
+    reference = run(spec, tmp_path / "reference", psph_binary(), 1, "reference", io.StringIO())
+    assert reference.ok, reference.error
+    directory = tmp_path / "killed"
+    param_file = prepare(spec, directory)
+    proc = subprocess.Popen(mpirun_command(1, [str(psph_binary()), str(param_file)]), cwd=directory,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env=dict(os.environ, OMP_NUM_THREADS="1"), start_new_session=True)
+    wait_for_step(proc, 25)
+    kill_all(proc)
+    proc.communicate(timeout=60)
+    assert run_state(directory) == "restartable"
+    ic_written = (directory / "ic.hdf5").stat().st_mtime_ns
+    resumed = run(spec, directory, psph_binary(), 1, "resumed", io.StringIO(), resume=True)
+    assert resumed.ok, resumed.error
+    assert (directory / "ic.hdf5").stat().st_mtime_ns == ic_written  # continued, not restarted
+    assert [s.name for s in resumed.snapshots()] == [s.name for s in reference.snapshots()]
+    for mine, theirs in zip(resumed.snapshots(), reference.snapshots()):
+        a, b = datasets(mine), datasets(theirs)
+        assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a), mine.name
+    assert run_state(directory) == "finished"
+    log = (directory / "psph.log").read_text()
+    again = run(spec, directory, psph_binary(), 1, "again", io.StringIO(), resume=True)
+    assert again.ok and (directory / "psph.log").read_text() == log  # not rerun
+    assert run_state(tmp_path / "nowhere") == "new"
 
 
 @pytest.fixture(scope="module")

@@ -2,12 +2,14 @@
 metrics.json per test, and write DIR/index.html.
 
     scripts/suite {sod,sedov,kh,kh-fig5,kh-fig6,blob,all} [--size ci|small|paper]
-                  [--formulation F ...] [--out DIR] [--ranks N] [--psph PATH]
+                  [--formulation F ...] [--out DIR] [--ranks N] [--psph PATH] [--resume]
 
 Each test gets DIR/<test>/ with its figures and metrics.json, and DIR/<test>/runs/<run>/ with
 ic.hdf5, run.param, psph.log, psph.err and psph's output folder out/. The index page lists
 every test in DIR, so tests run separately into one DIR share a page. Exit status 1 if a run
-failed.
+failed. With --resume, runs already finished in DIR are not rerun and runs that were stopped or
+killed after writing a restart set continue from it (psph -r; psph_tools.suite.runner), so the
+same command run again after an interruption completes the test and its analysis.
 """
 
 import argparse
@@ -42,6 +44,8 @@ def parse_args(argv):
     p.add_argument("--psph", type=Path,
                    default=Path(os.environ.get("PSPH_BINARY", paths.ROOT / "build" / "psph")),
                    help="psph executable (default $PSPH_BINARY, else build/psph)")
+    p.add_argument("--resume", action="store_true",
+                   help="keep finished runs in DIR and continue interrupted ones from their restart set")
     return p.parse_args(argv)
 
 
@@ -54,7 +58,7 @@ def run_test(problem, args):
         print(f"{problem.name}: no runs for formulations {args.formulation}", file=sys.stderr)
         return False
     results = [run(s, test_dir / "runs" / s.label, args.psph.resolve(), args.ranks,
-                   f"{problem.name}/{s.label}") for s in specs]
+                   f"{problem.name}/{s.label}", resume=args.resume) for s in specs]
     for r in results:
         if not r.ok:
             print(f"{problem.name}/{r.spec.label}: {r.error} (see {r.directory}/psph.err)", file=sys.stderr)

@@ -12,13 +12,22 @@ noise of single mixed cells, which the hysteresis of mixing.crossings removes. F
 mode amplitude, mixing and overturned fraction against time, and specific-entropy slices
 through the middle of the box (like the paper's Fig. 2).
 
-Kernels: cubic spline with 32 neighbours, as the paper's Fig. 4 finds no difference for this
-test; the Fig. 5 variant uses the quintic spline with 128 neighbours (the paper's good case)
-except at size ci, where its support would exceed half the 16 kpc box depth. At 32 neighbours
-the lattices of ics/make_kh.py are unstable (velocity noise grows to the size of the seed
-within ~0.4 tau_KH of being perturbed); at 48 they are stable but the seeded mode decays at ci:
-docs/kh.md.
+Kernels and ICs (config_for): at size small the Wengen setup ("kh") runs with the Wendland C2
+kernel at 100 neighbours, BCC lattices in both phases (make_kh layout "bcc") and the eigenmode
+seed (make_kh seed "eigenmode", the same 4 km/s amplitude); it writes a restart set every
+RESTART_SECONDS of wall time, so that `scripts/suite ... --resume` continues it after an
+interruption. Why (docs/kh.md): an SPH particle lattice is an elastic solid whose shear
+stiffness, with the cubic spline, makes it unstable at 32 neighbours (noise reaches the seed by
+~0.8 tau_KH) and rigid at 48 (the mode is held back), while Wendland C2 at 100 is soft and
+stable; BCC / BCC grows faster than BCC / cubic with it (0.83 and 0.76 of linear over
+0.5-1.5 tau_KH in a quarter box); the v_y-only Wengen seed is half sound, which crosses the fit
+window (0.59 of linear there with the same kernel and lattices). Everything else keeps the cubic spline with 32 neighbours (ci: inside the CI time
+budget; the paper's Fig. 4 finds no kernel difference for this test), the BCC / cubic lattices
+and the Wengen seed; the Fig. 5 variant uses the quintic spline with 128 neighbours (the
+paper's good case) except at size ci, where its support would exceed half the 16 kpc depth.
 """
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -40,20 +49,24 @@ WRAP_BY = 3.0  # tau_KH: the issue's time by which the rolls must have wrapped
 WRAPPED_FRACTION = 0.1  # overturned fraction of the interface columns that counts as wrapped
 MAP_TIMES = {"ci": (0.5, 1.0, 1.5), "small": (1.0, 2.0, 3.0)}
 MAP_PIXELS = {"ci": 256, "small": 512, "paper": 512}
+RESTART_SECONDS = 900  # wall seconds between restart sets of the runs beyond ci
 
 
-def kernel_for(variant, size):
-    """(KernelType, DesNumNgb) of a variant at a size (module docstring)."""
+def config_for(variant, size):
+    """(KernelType, DesNumNgb, make_kh IC options) of a variant at a size (module docstring)."""
+    if variant == "wengen" and size == "small":
+        return "wendland-c2", 100, {"layout": "bcc", "seed": "eigenmode"}
     if variant == "fig5" and size != "ci":
-        return "quintic-spline", 128
-    return "cubic-spline", 32
+        return "quintic-spline", 128, {}
+    return "cubic-spline", 32, {}
 
 
 def kh_params(setup, size, variant, formulation):
     """psph parameters of one KH run."""
-    kernel, ngb = kernel_for(variant, size)
+    kernel, ngb, _ = config_for(variant, size)
     end = END_TIME.get(size, PAPER_END[variant])
-    return {"TimeBegin": 0.0, "TimeMax": end * setup.tau_kh,
+    restarts = {} if size == "ci" else {"CpuTimeBetRestartFile": RESTART_SECONDS}
+    return {**restarts, "TimeBegin": 0.0, "TimeMax": end * setup.tau_kh,
             "TimeBetSnapshot": SNAPSHOT_INTERVAL[size] * setup.tau_kh, "PeriodicBoundariesOn": 1,
             "SphFormulation": formulation, "SmoothingLengthWeight": "number", "KernelType": kernel,
             "DesNumNgb": ngb, "GammaAdiabatic": setup.gamma, "CourantFac": 0.15}
@@ -121,8 +134,8 @@ class KelvinHelmholtz(Problem):
                       "fig6": "Kelvin-Helmholtz, Fig. 6 variant (contrast 20, unequal masses)"}[variant]
 
     def runs(self, size, formulations):
-        setup = make_kh.setup_for(self.variant, size)
-        _, ngb = kernel_for(self.variant, size)
+        _, ngb, options = config_for(self.variant, size)
+        setup = replace(make_kh.setup_for(self.variant, size), **options)
         context = {"setup": setup, "num_ngb": ngb, "size": size}
         return [RunSpec(f, kh_ic_writer(setup, ngb, f), kh_params(setup, size, self.variant, f),
                         context) for f in formulations]

@@ -1,8 +1,15 @@
 """Run psph for one RunSpec: write the IC and parameter file into the run directory, start psph
 under mpirun on all cores (flags as scripts/lib.sh psph_mpirun: --allow-run-as-root as root,
 --oversubscribe when there are more ranks than cores), follow its step lines with a progress
-bar, and keep stdout and stderr in psph.log / psph.err."""
+bar, and keep stdout and stderr in psph.log / psph.err.
 
+Resuming (run(..., resume=True)): a run directory holding FINISHED (written when psph exits 0)
+is not rerun; one without it but with a restart set (out/restart or out/restart.old, written
+every CpuTimeBetRestartFile seconds, RestartEveryNSteps steps and on SIGTERM) is continued with
+psph -r, its logs appended to; any other starts from its IC. psph -r itself refuses a set whose
+physics parameters differ from the spec's (docs/reliability.md)."""
+
+import json
 import os
 import re
 import subprocess
@@ -12,6 +19,7 @@ from pathlib import Path
 from psph_tools.suite.problem import RunResult
 from psph_tools.suite.progress import ProgressBar, parse_step
 
+FINISHED = "FINISHED"  # in a run directory: psph finished there (JSON: wall seconds)
 SUMMARY = re.compile(r"run summary: steps (\d+), particle updates (\d+), wall ([0-9.eE+-]+) s")
 
 
@@ -29,26 +37,58 @@ def write_param_file(path, params):
     Path(path).write_text("".join(f"{k:<{width}}  {v}\n" for k, v in params.items()))
 
 
-def prepare(spec, directory):
-    """Write the IC and run.param of spec into directory; returns the parameter file."""
+def prepare(spec, directory, write_ic=True):
+    """Write run.param of spec and (write_ic) its IC into directory; returns the parameter file."""
     directory.mkdir(parents=True, exist_ok=True)
     ic = directory / "ic.hdf5"
-    spec.write_ic(ic)
+    if write_ic:
+        spec.write_ic(ic)
     params = {"InitCondFile": str(ic), "OutputDir": str(directory / "out"), **spec.params}
     param_file = directory / "run.param"
     write_param_file(param_file, params)
     return param_file
 
 
-def run(spec, directory, psph, ranks, label, stream=None):
-    """Run spec in directory with the psph binary on ranks MPI ranks; returns a RunResult."""
+def run_state(directory):
+    """"finished", "restartable" (a restart set and no FINISHED) or "new" (module docstring)."""
     directory = Path(directory)
-    param_file = prepare(spec, directory)
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-    bar = ProgressBar(label, spec.time_begin, spec.time_max, stream)
+    if (directory / FINISHED).is_file():
+        return "finished"
+    if any((directory / "out" / name).is_dir() for name in ("restart", "restart.old")):
+        return "restartable"
+    return "new"
+
+
+def run(spec, directory, psph, ranks, label, stream=None, resume=False):
+    """Run spec in directory with the psph binary on ranks MPI ranks; returns a RunResult. With
+    resume, a finished run is taken as it is and a restartable one continued (module docstring)."""
+    directory = Path(directory)
+    state = run_state(directory) if resume else "new"
+    if state == "finished":
+        wall = json.loads((directory / FINISHED).read_text())["wall_seconds"]
+        return RunResult(spec, directory, directory / "out", True, wall)
+    (directory / FINISHED).unlink(missing_ok=True)
+    restart = state == "restartable"
+    param_file = prepare(spec, directory, write_ic=not restart)
+    command = [str(psph), *(["-r"] if restart else []), str(param_file)]
     start = time.monotonic()
-    with open(directory / "psph.log", "w") as log, open(directory / "psph.err", "w") as err:
-        proc = subprocess.Popen(mpirun_command(ranks, [str(psph), str(param_file)]), cwd=directory,
+    status = _follow(command, directory, ranks, "a" if restart else "w",
+                     ProgressBar(label, spec.time_begin, spec.time_max, stream))
+    wall = time.monotonic() - start
+    ok = status == 0
+    if ok:
+        (directory / FINISHED).write_text(json.dumps({"wall_seconds": wall}) + "\n")
+    error = "" if ok else _error_text(directory / "psph.err", status)
+    return RunResult(spec, directory, directory / "out", ok, wall, error)
+
+
+def _follow(command, directory, ranks, mode, bar):
+    """Run command under mpirun in directory, stdout to psph.log (through the progress bar) and
+    stderr to psph.err, both opened with mode; returns the exit status."""
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    log_path, err_path = directory / "psph.log", directory / "psph.err"
+    with open(log_path, mode, buffering=1) as log, open(err_path, mode) as err:  # log: per line
+        proc = subprocess.Popen(mpirun_command(ranks, command), cwd=directory,
                                 stdout=subprocess.PIPE, stderr=err, text=True, env=env)
         for line in proc.stdout:
             log.write(line)
@@ -56,10 +96,8 @@ def run(spec, directory, psph, ranks, label, stream=None):
             if step:
                 bar.update(*step)
         status = proc.wait()
-    ok = status == 0
-    bar.finish(ok)
-    error = "" if ok else _error_text(directory / "psph.err", status)
-    return RunResult(spec, directory, directory / "out", ok, time.monotonic() - start, error)
+    bar.finish(status == 0)
+    return status
 
 
 def _error_text(path, status):
