@@ -50,6 +50,17 @@ def test_progress_bar_percent_elapsed_and_remaining():
     assert format_seconds(3725) == "1h02m" and format_seconds(185) == "3m05s"
 
 
+def test_resumed_progress_bar_measures_its_rate_from_the_resumed_time():
+    # Resumed at 50%, at 75% 10 s later: 10 s remain (not the 3.3 s of 75% in 10 s).
+    clock, out = FakeClock(), io.StringIO()
+    bar = ProgressBar("kh/pressure-entropy", 0.0, 1.0, out, clock, resumed=True)
+    bar.update(500, 0.5)
+    assert "remaining ~?" in bar.text()
+    clock.now += 10.0
+    bar.update(750, 0.75)
+    assert " 75.0%" in bar.text() and "remaining ~10s" in bar.text()
+
+
 def test_mpirun_flags():
     cmd = mpirun_command(2 * (os.cpu_count() or 1), ["psph", "run.param"])
     assert "--oversubscribe" in cmd and cmd[-2:] == ["psph", "run.param"]

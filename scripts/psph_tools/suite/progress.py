@@ -1,5 +1,6 @@
 """A text progress bar for one psph run: percent of TimeMax reached (from psph's "step ... t ..."
-lines), elapsed wall time and an estimate of the time remaining."""
+lines), elapsed wall time and an estimate of the time remaining. A resumed run (psph -r) starts
+part-way: its rate is measured from the first step line it prints, not from TimeBegin."""
 
 import re
 import sys
@@ -28,12 +29,13 @@ def format_seconds(seconds):
 class ProgressBar:
     """Redraws one line (on a terminal) or prints a line every 10% (otherwise) to stream."""
 
-    def __init__(self, label, time_begin, time_max, stream=None, clock=time.monotonic):
+    def __init__(self, label, time_begin, time_max, stream=None, clock=time.monotonic, resumed=False):
         self.label, self.t0, self.t1 = label, time_begin, time_max
         self.stream = stream or sys.stderr
         self.clock = clock
         self.start = clock()
         self.fraction = 0.0
+        self.base = None if resumed else 0.0  # fraction at which this leg of the run started
         self.step = 0
         self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
         self._last_decile = -1
@@ -42,6 +44,8 @@ class ProgressBar:
         """Record that psph reached time t at step."""
         span = self.t1 - self.t0
         self.fraction = 1.0 if span <= 0.0 else min(max((t - self.t0) / span, 0.0), 1.0)
+        if self.base is None:
+            self.base = self.fraction
         self.step = step
         self._draw()
 
@@ -49,7 +53,8 @@ class ProgressBar:
         """The bar as a string: label, bar, percent, step, elapsed and remaining time."""
         elapsed = self.clock() - self.start
         filled = int(round(WIDTH * self.fraction))
-        remaining = elapsed * (1.0 - self.fraction) / self.fraction if self.fraction > 0 else None
+        done = self.fraction - (self.base or 0.0)
+        remaining = elapsed * (1.0 - self.fraction) / done if done > 0 else None
         eta = format_seconds(remaining) if remaining is not None else "?"
         return (f"{self.label:<28} [{'#' * filled}{'.' * (WIDTH - filled)}] "
                 f"{100.0 * self.fraction:5.1f}%  step {self.step:<6d} elapsed "

@@ -73,7 +73,8 @@ def run(spec, directory, psph, ranks, label, stream=None, resume=False):
     command = [str(psph), *(["-r"] if restart else []), str(param_file)]
     start = time.monotonic()
     status = _follow(command, directory, ranks, "a" if restart else "w",
-                     ProgressBar(label, spec.time_begin, spec.time_max, stream))
+                     ProgressBar(label, spec.time_begin, spec.time_max, stream,
+                                 resumed=restart))
     wall = time.monotonic() - start
     ok = status == 0
     if ok:
