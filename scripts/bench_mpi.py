@@ -23,13 +23,13 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
+from psph_tools.mpirun import mpirun_flags  # noqa: E402
 
 
 def mpirun(ranks):
     if ranks == 1:
         return []
-    flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-    return ["mpirun", *flags, "--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "-np", str(ranks)]
+    return ["mpirun", *mpirun_flags(ranks), "--mca", "mpi_yield_when_idle", "1", "-np", str(ranks)]
 
 
 def timed(command, cpu_file):

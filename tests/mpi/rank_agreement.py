@@ -26,15 +26,6 @@ import tempfile
 from pathlib import Path
 
 
-def mpirun(ranks, command):
-    """mpirun with the flags of scripts/lib.sh: --allow-run-as-root as root, --oversubscribe."""
-    if ranks == 1:
-        return command
-    flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-    flags += ["--oversubscribe"]
-    return ["mpirun", *flags, "-np", str(ranks), *command]
-
-
 def make_ic(source, problem, path):
     script = source / "ics" / f"make_{problem}.py"
     extra = ["--energy", "0"] if problem == "sedov" else []
@@ -44,6 +35,7 @@ def make_ic(source, problem, path):
 
 def run(psph, source, problem, ic, out, ranks, overrides):
     sys.path.insert(0, str(source / "scripts"))
+    from psph_tools.mpirun import mpirun_command
     from psph_tools.suite.problem import physics_parameters
 
     params = physics_parameters(source / "params" / f"{problem}.param") | overrides
@@ -51,7 +43,7 @@ def run(psph, source, problem, ic, out, ranks, overrides):
     param_file = out.parent / f"{out.name}.param"
     param_file.write_text("\n".join(lines) + "\n")
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    result = subprocess.run(mpirun(ranks, [str(psph), str(param_file)]), env=env,
+    result = subprocess.run(mpirun_command(ranks, [str(psph), str(param_file)], direct_single_rank=True), env=env,
                             capture_output=True, text=True)
     if result.returncode != 0:
         raise SystemExit(f"psph on {ranks} ranks failed ({result.returncode}):\n{result.stderr}")

@@ -12,6 +12,8 @@ for folder in (ROOT / "scripts", ROOT / "ics"):
     if str(folder) not in sys.path:
         sys.path.insert(0, str(folder))
 
+from psph_tools.mpirun import mpirun_command  # noqa: E402
+
 
 def _write_snapshot(path, time, box, pos, vel, mass, u, units=None, **datasets):
     """A psph-style snapshot: an IC file plus Time, /Units and extra PartType0 datasets."""
@@ -61,10 +63,7 @@ def _run_psph(workdir, ic, ranks=1, threads=1, **params):
     param_file = workdir / "run.param"
     param_file.write_text("\n".join(lines) + "\n")
     cmd = [str(psph_binary()), str(param_file)]
-    if ranks > 1:
-        flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-        flags += ["--oversubscribe"] if ranks > os.cpu_count() else []
-        cmd = ["mpirun", *flags, "-np", str(ranks), *cmd]
+    cmd = mpirun_command(ranks, cmd, direct_single_rank=True)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
     assert result.returncode == 0, f"psph failed ({result.returncode}):\n{result.stderr}"

@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 
 from conftest import psph_binary
+from psph_tools.mpirun import mpirun_command
 from psph_tools.rank_comparison import compare_runs
 from psph_tools.suite.problem import physics_parameters
 
@@ -75,11 +76,7 @@ def write_params(workdir, ic, **overrides):
 
 def psph_command(param_file, ranks=1, restart=False):
     cmd = [str(psph_binary()), str(param_file)] + (["-r"] if restart else [])
-    if ranks > 1:
-        flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-        flags += ["--oversubscribe"] if ranks > os.cpu_count() else []
-        cmd = ["mpirun", *flags, "-np", str(ranks), *cmd]
-    return cmd
+    return mpirun_command(ranks, cmd, direct_single_rank=True)
 
 
 def environment():

@@ -1,6 +1,5 @@
 """Run psph for one RunSpec: write the IC and parameter file into the run directory, start psph
-under mpirun on all cores (flags as scripts/lib.sh psph_mpirun: --allow-run-as-root as root,
---oversubscribe when there are more ranks than cores), follow its step lines with a progress
+under mpirun on all cores (psph_tools.mpirun: the flags of scripts/lib.sh psph_mpirun), follow its step lines with a progress
 bar, and keep stdout and stderr in psph.log / psph.err.
 
 Resuming (run(..., resume=True)): a run directory holding FINISHED (written when psph exits 0)
@@ -16,19 +15,12 @@ import subprocess
 import time
 from pathlib import Path
 
+from psph_tools.mpirun import mpirun_command
 from psph_tools.suite.problem import RunResult
 from psph_tools.suite.progress import ProgressBar, parse_step
 
 FINISHED = "FINISHED"  # in a run directory: psph finished there (JSON: wall seconds)
 SUMMARY = re.compile(r"run summary: steps (\d+), particle updates (\d+), wall ([0-9.eE+-]+) s")
-
-
-def mpirun_command(ranks, command):
-    """mpirun with the flags this machine needs for ranks processes running command."""
-    flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-    if ranks > (os.cpu_count() or 1):
-        flags.append("--oversubscribe")
-    return ["mpirun", *flags, "-np", str(ranks), *command]
 
 
 def write_param_file(path, params):
