@@ -13,6 +13,12 @@ Particles have equal masses and sit on BCC lattices: n_left cells across the 0.5
 dense region, n_left / 2 in the light one (spacing ratio 2, number density ratio 8). The dense
 region holds 4 n_left^3 particles, the light region n_left^3 / 2.
 
+--cross-section W makes the tube 2 x W x W with the same lattice spacings (n_left still counts
+cells per 0.5; n_left W / 0.5 and half of it must be whole numbers). On a perfect lattice the
+flow is planar, so a narrower tube gives the same per-particle profiles at a fraction of the
+cost, as long as the largest kernel support (0.075 in the light gas at n_left 24) stays below
+half the side W (docs/sod.md).
+
 u is P / ((gamma - 1) rho) with rho the nominal density of each region, unless
 --kernel-consistent-u: then rho is the density psph's kernel sum gives on the region's BCC
 lattice (cubic spline, the --num-ngb neighbours; 0.69% below the nominal density at 48), so that
@@ -62,23 +68,37 @@ def bcc_kernel_density_ratio(num_ngb):
     return np.sum(cubic_spline_w(r / h)) / h**3 / 2.0
 
 
+def cross_section_cells(n_left, cross_section):
+    """Dense-gas BCC cells across a cross-section side of the given width at the spacing of
+    n_left cells per 0.5; raises unless the dense and the light lattice both fit a whole number
+    of cells."""
+    cells = n_left * cross_section / BOX[1]
+    if n_left < 2 or n_left % 2:
+        raise ValueError(f"n_left must be an even integer >= 2, got {n_left}")
+    if cells < 2 or abs(cells - round(cells)) > 1e-9 or round(cells) % 2:
+        raise ValueError(f"cross-section {cross_section} holds {cells} dense cells at n_left "
+                         f"{n_left}: it must be an even whole number")
+    return int(round(cells))
+
+
 def sod_particles(n_left, gamma=5.0 / 3.0, num_ngb=32.0, perturbation=0.0, seed=1,
-                  kernel_consistent_u=False):
-    """Positions, velocities, masses, u and h of the Sod tube (layout in the module docstring).
+                  kernel_consistent_u=False, cross_section=BOX[1]):
+    """Positions, velocities, masses, u and h of the Sod tube (layout in the module docstring),
+    and its box.
 
     Masses are equal: m = rho_dense V_dense / N_dense, so the light region's density is
     N_light m / V_light = rho_dense / 8 = 0.125. u = P / ((gamma - 1) rho) per region, rho the
     nominal density or, with kernel_consistent_u, the lattice's kernel density (docstring).
     """
-    if n_left < 2 or n_left % 2:
-        raise ValueError(f"n_left must be an even integer >= 2, got {n_left}")
+    cells = cross_section_cells(n_left, cross_section)
     rng = np.random.default_rng(seed)
-    width = BOX[1]
-    dense = bcc_lattice((2 * n_left, n_left, n_left), (0.0, 0.0, 0.0), (INTERFACE_X, width, width),
+    width = cross_section
+    box = (BOX[0], width, width)
+    dense = bcc_lattice((2 * n_left, cells, cells), (0.0, 0.0, 0.0), (INTERFACE_X, width, width),
                         perturbation, rng)
-    half = n_left // 2
-    light = bcc_lattice((2 * half, half, half), (INTERFACE_X, 0.0, 0.0), BOX, perturbation, rng)
-    pos = wrap_into_box(np.concatenate([dense, light]), BOX)
+    half = cells // 2
+    light = bcc_lattice((n_left, half, half), (INTERFACE_X, 0.0, 0.0), box, perturbation, rng)
+    pos = wrap_into_box(np.concatenate([dense, light]), box)
     n_dense = dense.shape[0]
     mass = DENSE["rho"] * INTERFACE_X * width * width / n_dense
     is_dense = np.arange(pos.shape[0]) < n_dense
@@ -87,11 +107,12 @@ def sod_particles(n_left, gamma=5.0 / 3.0, num_ngb=32.0, perturbation=0.0, seed=
     u = np.where(is_dense, DENSE["p"], LIGHT["p"]) / ((gamma - 1.0) * rho_u)
     h = support_radius(rho / mass, num_ngb)
     return {"pos": pos, "vel": np.zeros_like(pos), "mass": np.full(pos.shape[0], mass), "u": u,
-            "h": h, "n_dense": n_dense}
+            "h": h, "n_dense": n_dense, "box": box}
 
 
 def parse_args(argv):
-    """Command line: output path, size or --n-left, gamma, neighbour number, perturbation."""
+    """Command line: output path, size or --n-left, gamma, neighbour number, perturbation,
+    cross-section."""
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("output", help="IC file to write (HDF5)")
     p.add_argument("--size", choices=SIZES, default="small", help="preset n_left (ci 8, small 16, paper 24)")
@@ -101,6 +122,9 @@ def parse_args(argv):
     p.add_argument("--perturbation", type=float, default=0.0,
                    help="random displacement amplitude, as a fraction of each region's BCC cell side")
     p.add_argument("--seed", type=int, default=1, help="random seed for --perturbation")
+    p.add_argument("--cross-section", type=float, default=BOX[1],
+                   help="side of the tube's square cross-section (default 0.5), same lattice "
+                        "spacings: a cheaper planar proxy (module docstring)")
     p.add_argument("--kernel-consistent-u", action="store_true",
                    help="u from the lattice's cubic-spline kernel density at --num-ngb, so that "
                         "psph's initial P is the intended one (module docstring)")
@@ -112,8 +136,8 @@ def main(argv=None):
     args = parse_args(argv)
     n_left = SIZES[args.size] if args.n_left is None else args.n_left
     ic = sod_particles(n_left, args.gamma, args.num_ngb, args.perturbation, args.seed,
-                       args.kernel_consistent_u)
-    n = write_ic(args.output, ic["pos"], ic["vel"], ic["mass"], ic["u"], BOX, ic["h"])
+                       args.kernel_consistent_u, args.cross_section)
+    n = write_ic(args.output, ic["pos"], ic["vel"], ic["mass"], ic["u"], ic["box"], ic["h"])
     print(f"N = {n} ({ic['n_dense']} dense, {n - ic['n_dense']} light), n_left = {n_left}, "
           f"m = {ic['mass'][0]:.6e}; run with UnitLength_in_cm = UnitMass_in_g = "
           f"UnitVelocity_in_cm_per_s = 1")
