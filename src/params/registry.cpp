@@ -103,7 +103,8 @@ void append_viscosity(std::vector<Spec>& t) {
                       "(Morris-Monaghan and Cullen-Dehnen schemes)."});
   t.push_back({.name = "BalsaraSwitch", .type = Type::flag, .unit = "",
                .presence = default_value("1"),
-               .doc = "1: multiply the viscosity by the Balsara (1989) shear limiter."});
+               .doc = "1: the Balsara (1989) shear limiter: on each pair's alpha (morris-monaghan, "
+                      "constant) or in the shock indicator's source (cullen-dehnen)."});
   t.push_back({.name = "ArtCondScheme", .type = Type::choice, .unit = "",
                .presence = default_value("none"), .choices = {"none", "price08"},
                .doc = "Artificial thermal conduction: none, or Price (2008) with the signal "

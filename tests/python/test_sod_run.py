@@ -19,12 +19,16 @@ was 0.002 of L1(P) (docs/sod.md, error budget). Each run prints its L1 by region
 (psph_tools.sod.l1_breakdown).
 
 Known shortfall (strict xfail, so a fix shows up as a failure to remove the mark): L1(v_x) of
-both schemes (0.0167 and 0.0179; 0.0170 and 0.0181 with the nominal u). L1(P) went from 0.0121
-and 0.0132 to 0.0103 and 0.0116 with the kernel-consistent u and is now asserted. Per region the
-v_x error is the rarefaction fan (~0.008: the fan evolves as if it had started 0.005 late, head
-ahead and interior slow by ~0.1 h) and the shock (~0.005, the shocked gas 0.003 ahead of its
-exact Lagrangian position), both resolution-limited smoothing of the initial discontinuity; the
-viscosity settings, conduction and an entropy IC tried against it do not help (docs/sod.md).
+both schemes, 0.0166 and 0.0177 (0.0167 and 0.0179 while Cullen-Dehnen also put the Balsara factor
+on each pair; params/sod.param). Per region the v_x error is the rarefaction fan (~0.008: the fan evolves as if it
+had started 0.005 late, head ahead and interior slow by ~0.1 h) and the shock (~0.0055, nearly all
+the bias any smeared shock has: u* times the mass it spreads ahead of the exact front), and
+neither is reduced by the viscosity scheme, its parameters, the timestep or conduction (swept at
+this resolution on a 2 x 0.25 x 0.25 tube that reproduces these numbers to five digits; the one
+lead is pressure-energy's fan share, 0.0062 against 0.008, docs/sod.md). L1(v_x)
+converges at order 0.8-0.9 in n_left, so 0.016 needs n_left ~25 (pressure-entropy) and ~27
+(density-entropy) with this kernel and neighbour number (docs/sod.md, "At the paper's
+resolution").
 """
 import json
 
@@ -88,8 +92,8 @@ def test_l1_pressure(sod_results, formulation):
     assert sod_results[formulation].l1_p <= L1_LIMITS["P"]
 
 
-@pytest.mark.parametrize("formulation", [shortfall("pressure-entropy", "L1(v_x) = 0.0167"),
-                                         shortfall("density-entropy", "L1(v_x) = 0.0179")])
+@pytest.mark.parametrize("formulation", [shortfall("pressure-entropy", "L1(v_x) = 0.0166"),
+                                         shortfall("density-entropy", "L1(v_x) = 0.0177")])
 def test_l1_velocity(sod_results, formulation):
     assert sod_results[formulation].l1_vx <= L1_LIMITS["v_x"]
 

@@ -187,5 +187,43 @@ TEST(ViscositySwitch, OtherSchemesLeaveAlphaToTheIntegrator) {
   }
 }
 
+// Viscous heating dA/dt (pressure-entropy: viscosity is its only source) of the interior of a
+// converging, sheared linear flow (div v = -1, |curl v| = 3), with every alpha fixed at 1 after
+// the density loop, for a scheme with BalsaraSwitch on or off. (A linear flow has no net viscous
+// acceleration in the interior: mirror-image pairs cancel; their heating adds.)
+std::vector<double> sheared_inflow_heating(ViscosityScheme scheme, bool balsara) {
+  HydroConfig cfg = switch_config();
+  cfg.viscosity.scheme = scheme;
+  cfg.viscosity.balsara = balsara;
+  auto flow = density_of_flow(
+      cfg, [](const auto& r) { return std::array{-centred(r)[0] + 3.0 * centred(r)[1], 0.0, 0.0}; },
+      [](const auto&) { return std::array{0.0, 0.0, 0.0}; });
+  Particles& p = flow.p;
+  std::fill(p.alpha.begin(), p.alpha.end(), 1.0);
+  const Box box{{1.0, 1.0, 1.0}, true};
+  Octree tree;
+  tree.build(p.pos, p.h, p.mass, box);
+  make_hydro_solver(cfg)->forces(p, tree, box, all_indices(p));
+  std::vector<double> heating;
+  for (const std::uint32_t i : interior(p)) heating.push_back(p.dthermal_dt[i]);
+  return heating;
+}
+
+TEST(ViscositySwitch, CullenDehnenPairsCarryNoSecondShearLimiter) {
+  // With alpha given, the Cullen-Dehnen pair viscosity must not depend on BalsaraSwitch (its
+  // limiter acts through xi in the source only): the same operations, so bit for bit.
+  // Morris-Monaghan multiplies each pair by the Balsara factor |div v| / (|div v| + |curl v|),
+  // 1/4 here up to the lattice's estimate of the gradients, so its heating must shrink ~4x.
+  using S = ViscosityScheme;
+  EXPECT_EQ(sheared_inflow_heating(S::cullen_dehnen, true),
+            sheared_inflow_heating(S::cullen_dehnen, false));
+  const std::vector<double> limited = sheared_inflow_heating(S::morris_monaghan, true);
+  const std::vector<double> full = sheared_inflow_heating(S::morris_monaghan, false);
+  double n_limited = 0.0, n_full = 0.0;
+  for (std::size_t k = 0; k < full.size(); ++k) n_limited += std::abs(limited[k]), n_full += std::abs(full[k]);
+  EXPECT_GT(n_full, 0.0);
+  EXPECT_NEAR(n_limited / n_full, 0.25, 0.05);
+}
+
 }  // namespace
 }  // namespace psph::test

@@ -14,6 +14,7 @@
 #include "psph/hydro/formulation.hpp"
 #include "psph/hydro/pair_terms.hpp"
 #include "psph/hydro/parallel_threshold.hpp"
+#include "psph/hydro/viscosity_switch.hpp"
 #include "psph/kernels/kernel.hpp"
 #include "psph/tree/octree.hpp"
 
@@ -63,8 +64,7 @@ ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& c
       .a = p.gradh[i],
       .pressure = p.pressure[i], .rho = p.density[i], .c = p.sound_speed[i],
       .alpha = v.scheme == ViscosityScheme::constant ? v.alpha : p.alpha[i],
-      .balsara = v.balsara ? balsara_factor(p.div_v[i], p.curl_v[i], p.sound_speed[i], p.h[i])
-                           : 1.0,
+      .balsara = pair_shear_limiter(v, p.div_v[i], p.curl_v[i], p.sound_speed[i], p.h[i]),
       .g = heating_weight<Form>(x, p.y[i], p.gradh[i], cfg.gamma),
       .u = p.pressure[i] * x / ((cfg.gamma - 1.0) * p.mass[i] * p.y[i])};  // dV = x / y
 }

@@ -8,9 +8,13 @@
 //    with tau = h / (2 l v_sig), l = 1 / (2 ArtViscDecayTime), and v_sig -> c away from shocks,
 //    which is where the decay acts). CD10 relax towards alpha_loc instead; since the density loop
 //    lifts alpha back to alpha_loc at every evaluation, the two differ only while
-//    alpha_min < alpha_loc < alpha, inside a shock front, for a few steps of ~1% of tau.
+//    alpha_min < alpha_loc < alpha, inside a shock front, for a few steps of ~1% of tau;
+//  - the pairs carry no second shear limiter (pair_shear_limiter).
 #include <algorithm>
 #include <array>
+
+#include "psph/hydro/hydro_config.hpp"
+#include "psph/hydro/pair_terms.hpp"
 
 namespace psph {
 
@@ -33,6 +37,16 @@ inline double cullen_dehnen_alpha_loc(double alpha_max, double h, double v_sig, 
                                       double xi) {
   const double h2a = h * h * xi * std::max(-div_rate, 0.0);
   return h2a > 0.0 ? alpha_max * h2a / (v_sig * v_sig + h2a) : 0.0;
+}
+
+// The shear limiter on each pair's alpha_ij (viscosity_alpha_ij): the Balsara factor for the
+// Morris-Monaghan and constant schemes with BalsaraSwitch on; 1 for Cullen & Dehnen, whose alpha
+// is already limited through xi in its source (CD10 eq. 13-18), so a second factor on the pair
+// would limit it twice.
+inline double pair_shear_limiter(const ViscosityConfig& v, double div_v, double curl_v, double c,
+                                 double h) {
+  if (!v.balsara || v.scheme == ViscosityScheme::cullen_dehnen) return 1.0;
+  return balsara_factor(div_v, curl_v, c, h);
 }
 
 }  // namespace psph
