@@ -15,7 +15,7 @@ from conftest import ROOT, psph_binary
 from psph_tools.suite import cli
 from psph_tools.suite.progress import ProgressBar, format_seconds, parse_step
 from psph_tools.suite.report import json_safe, write_index, write_metrics
-from psph_tools.suite.runner import mpirun_command, prepare, run, run_state
+from psph_tools.suite.runner import LEGS_WALL, mpirun_command, prepare, run, run_state
 from test_restart import kill_all, wait_for_step
 
 
@@ -128,8 +128,10 @@ def test_resume_continues_a_killed_run_and_keeps_a_finished_one(tmp_path):
     proc.communicate(timeout=60)
     assert run_state(directory) == "restartable"
     ic_written = (directory / "ic.hdf5").stat().st_mtime_ns
+    (directory / LEGS_WALL).write_text("1000.0\n")  # as a first leg run by the suite leaves it
     resumed = run(spec, directory, psph_binary(), 1, "resumed", io.StringIO(), resume=True)
     assert resumed.ok, resumed.error
+    assert 1000.0 < resumed.wall_seconds < 1000.0 + 600.0  # both legs
     assert (directory / "ic.hdf5").stat().st_mtime_ns == ic_written  # continued, not restarted
     assert [s.name for s in resumed.snapshots()] == [s.name for s in reference.snapshots()]
     for mine, theirs in zip(resumed.snapshots(), reference.snapshots()):
