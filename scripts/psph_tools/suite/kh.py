@@ -12,7 +12,8 @@ noise of single mixed cells, which the hysteresis of mixing.crossings removes. F
 mode amplitude, mixing and overturned fraction against time, and specific-entropy slices
 through the middle of the box (like the paper's Fig. 2).
 
-Kernels and ICs (config_for): at size small the Wengen setup ("kh") runs with the Wendland C2
+Kernels and ICs (config_for): at size small the Wengen setup ("kh") and the Fig. 6 variant
+("kh-fig6") run with the Wendland C2
 kernel at 100 neighbours, BCC lattices in both phases (make_kh layout "bcc") and the eigenmode
 seed (make_kh seed "eigenmode", the same 4 km/s amplitude); it writes a restart set every
 RESTART_SECONDS of wall time, so that `scripts/suite ... --resume` continues it after an
@@ -21,8 +22,10 @@ stiffness, with the cubic spline, makes it unstable at 32 neighbours (noise reac
 ~0.8 tau_KH) and rigid at 48 (the mode is held back), while Wendland C2 at 100 is soft and
 stable; BCC / BCC grows faster than BCC / cubic with it (0.83 and 0.76 of linear over
 0.5-1.5 tau_KH in a quarter box); the v_y-only Wengen seed is half sound, which crosses the fit
-window (0.59 of linear there with the same kernel and lattices). Everything else keeps the cubic spline with 32 neighbours (ci: inside the CI time
-budget; the paper's Fig. 4 finds no kernel difference for this test), the BCC / cubic lattices
+window (0.59 of linear there with the same kernel and lattices). Fig. 6 takes the Wengen choice
+unmeasured (its light phase is the Wengen one; support 6.7 kpc < 8 kpc at small). Everything
+else keeps the cubic spline with 32 neighbours (ci: inside the CI time budget; the paper's
+Fig. 4 finds no kernel difference for this test), the BCC / cubic lattices
 and the Wengen seed; the Fig. 5 variant uses the quintic spline with 128 neighbours (the
 paper's good case) except at size ci, where its support would exceed half the 16 kpc depth.
 """
@@ -54,7 +57,7 @@ RESTART_SECONDS = 900  # wall seconds between restart sets of the runs beyond ci
 
 def config_for(variant, size):
     """(KernelType, DesNumNgb, make_kh IC options) of a variant at a size (module docstring)."""
-    if variant == "wengen" and size == "small":
+    if variant in ("wengen", "fig6") and size == "small":
         return "wendland-c2", 100, {"layout": "bcc", "seed": "eigenmode"}
     if variant == "fig5" and size != "ci":
         return "quintic-spline", 128, {}
