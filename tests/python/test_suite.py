@@ -174,3 +174,38 @@ def test_suite_sod_ci_end_to_end(sod_suite):
     assert max(blip["pressure-entropy"], blip["pressure-energy"]) < blip["density-entropy"]
     page = (out / "index.html").read_text()
     assert all(f"sod/sod_{label}.png" in page for label in m["runs"])
+
+
+@pytest.fixture(scope="module")
+def ci_pages(sod_suite):
+    """`scripts/suite sedov` and `kh` at size ci into the folder of the Sod suite run, one
+    formulation each (CI time): the split of `scripts/suite all --size ci` that scripts/test runs
+    (blob and the KH variants are left to scripts/suite)."""
+    out, _ = sod_suite
+    env = dict(os.environ, PSPH_BINARY=str(psph_binary()))
+    procs = {}
+    for name, formulation in (("sedov", "density-entropy"), ("kh", "pressure-entropy")):
+        procs[name] = subprocess.run([str(ROOT / "scripts" / "suite"), name, "--size", "ci",
+                                      "--formulation", formulation, "--out", str(out)],
+                                     capture_output=True, text=True, env=env, timeout=900)
+    return out, procs
+
+
+def test_suite_ci_sizes_of_sod_sedov_and_kh_share_one_index_page(ci_pages):
+    out, procs = ci_pages
+    for name, proc in procs.items():
+        assert proc.returncode == 0, f"{name}: {proc.stderr}"
+    page = (out / "index.html").read_text()
+    for name in ("sod", "sedov", "kh"):
+        m = json.loads((out / name / "metrics.json").read_text())
+        assert m["runs"] and all(s["ok"] for s in m["status"].values()), name
+        assert all(f"{name}/{figure}" in page for figure in m["figures"]), name
+    sedov = json.loads((out / "sedov" / "metrics.json").read_text())["runs"]["density-entropy"]
+    # Issue 4: adaptive steps with the limiter conserve energy to 1e-3 relative.
+    assert sedov["abs_energy_error"] <= 1e-3
+    kh = json.loads((out / "kh" / "metrics.json").read_text())["runs"]["pressure-entropy"]
+    # The ci run reaches its 1.5 tau_KH with the seeded mode still there: at ci the lattice
+    # noise holds it at 0.6-0.9 of the seed (docs/kh.md), so it must stay within a factor 3 of
+    # the seed (a lost or blown-up mode leaves that range; growth is measured at size small).
+    assert kh["end_time_tau"] == pytest.approx(1.5, abs=0.01)
+    assert all(1.0 / 3.0 < a < 3.0 for a in kh["mode_amplitude"])
