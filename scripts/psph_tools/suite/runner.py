@@ -1,12 +1,13 @@
 """Run psph for one RunSpec: write the IC and parameter file into the run directory, start psph
-under mpirun on all cores (psph_tools.mpirun: the flags of scripts/lib.sh psph_mpirun), follow its step lines with a progress
-bar, and keep stdout and stderr in psph.log / psph.err.
+under mpirun on all cores (psph_tools.mpirun: the flags of scripts/lib.sh psph_mpirun), follow
+its step lines with a progress bar, and keep stdout and stderr in psph.log / psph.err.
 
 Resuming (run(..., resume=True)): a run directory holding FINISHED (written when psph exits 0)
 is not rerun; one without it but with a restart set (out/restart or out/restart.old, written
 every CpuTimeBetRestartFile seconds, RestartEveryNSteps steps and on SIGTERM) is continued with
-psph -r, its logs appended to and its wall time the sum of its legs; any other starts from its IC. psph -r itself refuses a set whose
-physics parameters differ from the spec's (docs/reliability.md)."""
+psph -r, its logs appended to and its wall time the sum of its legs; any other starts from its
+IC. psph -r itself refuses a set whose physics parameters differ from the spec's
+(docs/reliability.md)."""
 
 import json
 import os
@@ -64,13 +65,14 @@ def run(spec, directory, psph, ranks, label, stream=None, resume=False):
     restart = state == "restartable"
     param_file = prepare(spec, directory, write_ic=not restart)
     command = [str(psph), *(["-r"] if restart else []), str(param_file)]
-    earlier = float((directory / LEGS_WALL).read_text()) if restart and (directory / LEGS_WALL).is_file() else 0.0
+    legs = directory / LEGS_WALL
+    earlier = float(legs.read_text()) if restart and legs.is_file() else 0.0
     start = time.monotonic()
     status = _follow(command, directory, ranks, "a" if restart else "w",
                      ProgressBar(label, spec.time_begin, spec.time_max, stream,
                                  resumed=restart))
     wall = earlier + time.monotonic() - start
-    (directory / LEGS_WALL).write_text(f"{wall:.3f}\n")
+    legs.write_text(f"{wall:.3f}\n")
     ok = status == 0
     if ok:
         (directory / FINISHED).write_text(json.dumps({"wall_seconds": wall}) + "\n")
