@@ -16,10 +16,11 @@ a cubic lattice of the same cell (exactly half the number density; the two match
 at the interface, which a BCC light phase of cell 2^(1/3) does not: that raised the v_y noise
 at the interfaces from ~3 to ~6-10 km/s at ci with the cubic spline, docs/kh.md). layout =
 "bcc" puts the light phase on a BCC lattice too: with the Wendland C2 kernel at 100 neighbours
-the seeded mode grows faster on it (0.83 of linear against 0.76 for BCC / cubic, docs/kh.md). With the cubic spline these
-lattices are unstable at the paper's 32 neighbours: 0.5 km/s of random velocities on a periodic
-block at the ci spacing grow to ~5 km/s (the size of the seed) within 0.4 tau_KH, for BCC at 32
-and 40 and cubic at 32-48 neighbours, not for BCC at 48 or 64 (docs/kh.md). The paper's run has
+the seeded mode grows faster on it (0.83 of linear against 0.76 for BCC / cubic, docs/kh.md).
+With the cubic spline these lattices are unstable at the paper's 32 neighbours: 0.5 km/s of
+random velocities on a periodic block at the ci spacing grow to ~5 km/s (the size of the seed)
+within 0.4 tau_KH, for BCC at 32 and 40 and cubic at 32-48 neighbours, not for BCC at 48 or 64
+(docs/kh.md). The paper's run has
 ~10^6 particles. rho_2 = 1e-4 (1e6 Msun kpc^-3) sets only the mass scale: without gravity or
 cooling the flow is unchanged by rho -> a rho at fixed sound speed. gamma = 5/3.
 

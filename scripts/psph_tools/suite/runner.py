@@ -9,7 +9,6 @@ psph -r, its logs appended to and its wall time the sum of its legs; any other s
 IC. psph -r itself refuses a set whose physics parameters differ from the spec's
 (docs/reliability.md)."""
 
-import json
 import os
 import re
 import subprocess
@@ -20,8 +19,8 @@ from psph_tools.mpirun import mpirun_command
 from psph_tools.suite.problem import RunResult
 from psph_tools.suite.progress import ProgressBar, parse_step
 
-FINISHED = "FINISHED"  # in a run directory: psph finished there (JSON: wall seconds)
-LEGS_WALL = "wall_seconds"  # in a run directory: wall seconds of its legs so far (a resumed run)
+FINISHED = "FINISHED"  # in a run directory: psph finished there (an empty marker)
+LEGS_WALL = "wall_seconds"  # in a run directory: wall seconds of all its legs so far
 SUMMARY = re.compile(r"run summary: steps (\d+), particle updates (\d+), wall ([0-9.eE+-]+) s")
 
 
@@ -58,15 +57,14 @@ def run(spec, directory, psph, ranks, label, stream=None, resume=False):
     resume, a finished run is taken as it is and a restartable one continued (module docstring)."""
     directory = Path(directory)
     state = run_state(directory) if resume else "new"
+    legs = directory / LEGS_WALL
+    earlier = float(legs.read_text()) if state != "new" and legs.is_file() else 0.0
     if state == "finished":
-        wall = json.loads((directory / FINISHED).read_text())["wall_seconds"]
-        return RunResult(spec, directory, directory / "out", True, wall)
+        return RunResult(spec, directory, directory / "out", True, earlier)
     (directory / FINISHED).unlink(missing_ok=True)
     restart = state == "restartable"
     param_file = prepare(spec, directory, write_ic=not restart)
     command = [str(psph), *(["-r"] if restart else []), str(param_file)]
-    legs = directory / LEGS_WALL
-    earlier = float(legs.read_text()) if restart and legs.is_file() else 0.0
     start = time.monotonic()
     status = _follow(command, directory, ranks, "a" if restart else "w",
                      ProgressBar(label, spec.time_begin, spec.time_max, stream,
@@ -75,7 +73,7 @@ def run(spec, directory, psph, ranks, label, stream=None, resume=False):
     legs.write_text(f"{wall:.3f}\n")
     ok = status == 0
     if ok:
-        (directory / FINISHED).write_text(json.dumps({"wall_seconds": wall}) + "\n")
+        (directory / FINISHED).touch()
     error = "" if ok else _error_text(directory / "psph.err", status)
     return RunResult(spec, directory, directory / "out", ok, wall, error)
 
