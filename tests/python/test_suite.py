@@ -146,10 +146,12 @@ def test_resume_continues_a_killed_run_and_keeps_a_finished_one(tmp_path):
 
 @pytest.fixture(scope="module")
 def sod_suite(tmp_path_factory):
+    # --out relative to the working directory, as a user types it (psph runs inside each run
+    # directory, so every path handed to it must be absolute: once it was not).
     out = tmp_path_factory.mktemp("suite")
     env = dict(os.environ, PSPH_BINARY=str(psph_binary()))
-    proc = subprocess.run([str(ROOT / "scripts" / "suite"), "sod", "--size", "ci", "--out", str(out)],
-                          capture_output=True, text=True, env=env, timeout=600)
+    proc = subprocess.run([str(ROOT / "scripts" / "suite"), "sod", "--size", "ci", "--out", out.name],
+                          capture_output=True, text=True, env=env, timeout=600, cwd=out.parent)
     return out, proc
 
 

@@ -54,8 +54,9 @@ def run_state(directory):
 
 def run(spec, directory, psph, ranks, label, stream=None, resume=False):
     """Run spec in directory with the psph binary on ranks MPI ranks; returns a RunResult. With
-    resume, a finished run is taken as it is and a restartable one continued (module docstring)."""
-    directory = Path(directory)
+    resume, a finished run is taken as it is and a restartable one continued (module docstring).
+    A relative directory is taken from the current one (psph runs inside it)."""
+    directory = Path(directory).resolve()
     state = run_state(directory) if resume else "new"
     legs = directory / LEGS_WALL
     earlier = float(legs.read_text()) if state != "new" and legs.is_file() else 0.0
