@@ -54,11 +54,18 @@ def mode_amplitude(pos, vel, volume, wavelength, interfaces, box_y=None):
 
 
 def fit_growth_rate(times, amplitudes, window):
-    """Least-squares slope of ln M against t for window[0] <= t <= window[1]: the measured
-    exponential growth rate (NaN with fewer than two points or non-positive amplitudes)."""
+    """(slope, standard error) of the least-squares line through ln M against t for
+    window[0] <= t <= window[1]: the measured exponential growth rate (both NaN with fewer than
+    three points or non-positive amplitudes). The error is the textbook one for independent
+    residuals, s / sqrt(sum (t - mean t)^2) with s^2 = RSS / (n - 2); the residuals of a KH run
+    (sound waves in the mode) are correlated over a few snapshots, so read it as a scale of the
+    scatter, not as a confidence interval."""
     t, m = np.asarray(times, dtype=float), np.asarray(amplitudes, dtype=float)
     keep = (t >= window[0]) & (t <= window[1]) & (m > 0.0)
-    if np.count_nonzero(keep) < 2:
-        return float("nan")
-    slope, _ = np.polyfit(t[keep], np.log(m[keep]), 1)
-    return float(slope)
+    if np.count_nonzero(keep) < 3:
+        return float("nan"), float("nan")
+    t, y = t[keep], np.log(m[keep])
+    slope, intercept = np.polyfit(t, y, 1)
+    residuals = y - (slope * t + intercept)
+    spread = np.sum((t - t.mean()) ** 2)
+    return float(slope), float(np.sqrt(np.sum(residuals ** 2) / (t.size - 2) / spread))

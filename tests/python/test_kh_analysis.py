@@ -69,8 +69,25 @@ def test_fit_growth_rate_recovers_an_exponential():
     t = np.linspace(0.0, 3.0, 31)
     m = 0.3 * np.exp(1.7 * t)
     m[t > 2.0] = 5.0  # saturation outside the window must not matter
-    assert fit_growth_rate(t, m, (0.5, 1.5)) == pytest.approx(1.7, rel=1e-10)
-    assert np.isnan(fit_growth_rate(t, m, (0.51, 0.55)))
+    rate, error = fit_growth_rate(t, m, (0.5, 1.5))
+    assert rate == pytest.approx(1.7, rel=1e-10) and error < 1e-10
+    assert np.isnan(fit_growth_rate(t, m, (0.51, 0.62))[0])  # two points: no error estimate
+
+
+def test_fit_growth_rate_error_matches_the_scatter_of_noisy_fits():
+    # ln M = 1.7 t + Gaussian noise of 0.05 on 11 points: the standard error of the slope is
+    # sigma / sqrt(sum (t - mean)^2) = 0.05 / sqrt(1.1). Over 2000 noisy series the spread of
+    # the fitted slopes must be that (sampling error of a standard deviation 1/sqrt(2 * 2000) =
+    # 1.6%: 5% is 3 sigma), and so must the root mean square of the reported errors (s^2 is
+    # unbiased; its relative variance 2 / (n - 2) = 2/9 gives 1.1% for the mean of 2000 and
+    # half that for its root: 2% is over 3 sigma).
+    rng = np.random.default_rng(7)
+    t = np.linspace(0.5, 1.5, 11)
+    fits = np.array([fit_growth_rate(t, np.exp(1.7 * t + rng.normal(0.0, 0.05, t.size)), (0.5, 1.5))
+                     for _ in range(2000)])
+    expected = 0.05 / np.sqrt(np.sum((t - t.mean()) ** 2))
+    assert np.std(fits[:, 0]) == pytest.approx(expected, rel=0.05)
+    assert np.sqrt(np.mean(fits[:, 1] ** 2)) == pytest.approx(expected, rel=0.02)
 
 
 def cubic_block(nx=16, n=8):

@@ -2,7 +2,9 @@
 Fig. 5 ("kh-fig5") and Fig. 6 ("kh-fig6") variants of ics/make_kh.py.
 
 Measures, per run and snapshot: the amplitude of the seeded v_y mode (psph_tools.kh) against
-t / tau_KH, its growth rate fitted over 0.5-1.5 tau_KH compared with linear theory (1 / tau_KH),
+t / tau_KH, its growth rate fitted over 0.5-1.5 tau_KH compared with linear theory (1 / tau_KH)
+and over 1.5-3 tau_KH (the non-linear growth up to the time the rolls must have wrapped by), each
+with the standard error of the fit,
 the colour-mixing fraction and the overturned fraction of the colour interface
 (psph_tools.mixing; colour = the initial phase). The rolls count as wrapped once at least
 WRAPPED_FRACTION of the interface columns cross it three times or more: a roll that has turned
@@ -48,6 +50,7 @@ END_TIME = {"ci": 1.5, "small": 3.0}  # tau_KH; paper: the last time of the pape
 PAPER_END = {"wengen": 8.0, "fig5": 3.0, "fig6": 10.0}
 SNAPSHOT_INTERVAL = {"ci": 0.1, "small": 0.1, "paper": 0.25}  # tau_KH
 FIT_WINDOW = (0.5, 1.5)  # tau_KH
+LATE_WINDOW = (1.5, 3.0)  # tau_KH
 WRAP_BY = 3.0  # tau_KH: the time by which the rolls must have wrapped
 WRAPPED_FRACTION = 0.1  # overturned fraction of the interface columns that counts as wrapped
 MAP_TIMES = {"ci": (0.5, 1.0, 1.5), "small": (1.0, 2.0, 3.0)}
@@ -153,7 +156,8 @@ class KelvinHelmholtz(Problem):
         setup = results[0].spec.context["setup"]
         figures_written = self.plot(results, series, setup, out_dir)
         summary = {"tau_kh": setup.tau_kh, "linear_growth_rate": 1.0 / setup.tau_kh,
-                   "fit_window_tau": list(FIT_WINDOW), "wavelength": setup.wavelength,
+                   "fit_window_tau": list(FIT_WINDOW), "late_window_tau": list(LATE_WINDOW),
+                   "wavelength": setup.wavelength,
                    "perturbation": setup.perturbation, "contrast": setup.contrast,
                    "particles": setup.particles, "wrapped_fraction_threshold": WRAPPED_FRACTION}
         return {"runs": runs, **summary}, figures_written
@@ -208,11 +212,14 @@ def run_measures(result):
     dense = dense_ids(snaps[0], ctx["setup"])
     rows = np.array([snapshot_measures(s, ctx["setup"], dense, ctx["num_ngb"]) for s in snaps])
     t, amplitude, mixed, overturned = rows.T
-    rate = fit_growth_rate(t, amplitude, FIT_WINDOW)  # per tau_KH: linear theory gives 1
+    rate, error = fit_growth_rate(t, amplitude, FIT_WINDOW)  # per tau_KH: linear theory gives 1
+    late, late_error = fit_growth_rate(t, amplitude, LATE_WINDOW)
     wrapped = wrap_time(t, overturned)
     metrics = {"t_over_tau": t.tolist(), "mode_amplitude": amplitude.tolist(),
                "mixed_fraction": mixed.tolist(), "overturned_fraction": overturned.tolist(),
-               "growth_rate_over_linear": rate, "wrap_time_tau": wrapped,
+               "growth_rate_over_linear": rate, "growth_rate_error": error,
+               "late_growth_rate_over_linear": late, "late_growth_rate_error": late_error,
+               "wrap_time_tau": wrapped,
                "wrapped_by_3_tau": None if t[-1] < WRAP_BY and wrapped is None
                else wrapped is not None and wrapped <= WRAP_BY,
                "end_time_tau": float(t[-1]),
