@@ -134,3 +134,23 @@ def test_overturned_fraction_of_flat_and_folded_interfaces():
     assert overturned_fraction(pos, flat, box, 4.0, (64.0,)) == 0.0
     tongue = (pos[:, 1] >= 70.0) & (pos[:, 1] < 80.0) & (pos[:, 0] < 64.0)
     assert overturned_fraction(pos, flat | tongue, box, 4.0, (64.0,)) == 0.25
+
+
+def test_dense_ids_are_the_dense_phase_of_a_displaced_ic(tmp_path):
+    # The Fig. 6 IC at ci with the eigenmode seed: its displacement (xi_0 = dv_y tau_KH = 4.8 kpc,
+    # several particle layers) carries particles across the interface planes, so a colour from
+    # the positions is wrong there. The dense particles are the 4x more massive ones, which
+    # dense_ids must return from the IC's A alone, all of them and no others.
+    from dataclasses import replace
+    import h5py
+    from psph_tools.suite import kh
+    import make_kh
+    setup = replace(make_kh.setup_for("fig6", "ci"), layout="bcc", seed="eigenmode")
+    kh.kh_ic_writer(setup, 32, "pressure-entropy")(tmp_path / "ic.hdf5")
+    with h5py.File(tmp_path / "ic.hdf5") as f:
+        mass, ids = f["PartType0/Masses"][...], f["PartType0/ParticleIDs"][...]
+        y = f["PartType0/Coordinates"][:, 1]
+    heavy = np.sort(ids[mass > 2.0 * mass.min()])
+    np.testing.assert_array_equal(np.sort(kh.dense_ids(tmp_path / "ic.hdf5")), heavy)
+    y1, y2 = setup.interfaces
+    assert not np.array_equal(np.sort(ids[(y >= y1) & (y < y2)]), heavy)  # positions would not do

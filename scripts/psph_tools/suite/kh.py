@@ -4,7 +4,10 @@ Fig. 5 ("kh-fig5") and Fig. 6 ("kh-fig6") variants of ics/make_kh.py.
 Measures, per run and snapshot: the amplitude of the seeded v_y mode (psph_tools.kh) against
 t / tau_KH, its growth rate fitted over 0.5-1.5 tau_KH compared with linear theory (1 / tau_KH)
 and over 1.5-3 tau_KH (the non-linear growth up to the time the rolls must have wrapped by), each
-with the standard error of the fit,
+with the standard error of the fit; the same amplitude of each phase alone (with unequal
+densities the eigenmode's v_y differs between the sides: the light side's carries the flow of
+the light gas over the moving corrugation, k (U - c_r) xi, 4.6 dv_y against 1.0 on the dense
+side for the Fig. 6 contrast of 20, so the all-particle amplitude is mostly the light side's);
 the colour-mixing fraction and the overturned fraction of the colour interface
 (psph_tools.mixing; colour = the initial phase). The rolls count as wrapped once at least
 WRAPPED_FRACTION of the interface columns cross it three times or more: a roll that has turned
@@ -34,6 +37,7 @@ paper's good case) except at size ci, where its support would exceed half the 16
 
 from dataclasses import replace
 
+import h5py
 import numpy as np
 
 from psph_tools.kh import fit_growth_rate, mode_amplitude
@@ -90,11 +94,15 @@ def kh_ic_writer(setup, num_ngb, formulation):
     return write
 
 
-def dense_ids(path, setup):
-    """IDs of the dense phase: the particles between the interfaces at t = 0 (path)."""
-    snap = load_snapshot(path)
-    y1, y2 = setup.interfaces
-    return snap.ids[(snap.pos[:, 1] >= y1) & (snap.pos[:, 1] < y2)]
+def dense_ids(ic_path):
+    """IDs of the dense phase: the particles of the IC with the lower of its two values of A (or
+    u; in pressure equilibrium the dense phase is the colder one). Taken from the IC and not from
+    the positions because the eigenmode seed moves particles across the interface planes."""
+    with h5py.File(ic_path, "r") as f:
+        gas = f["PartType0"]
+        values = gas["Entropy" if "Entropy" in gas else "InternalEnergy"][...]
+        ids = gas["ParticleIDs"][...]
+    return ids[values < np.sqrt(values.min() * values.max())]
 
 
 def colour_cell(setup):
@@ -105,16 +113,22 @@ def colour_cell(setup):
 
 
 def snapshot_measures(path, setup, dense, num_ngb):
-    """(t / tau_KH, mode amplitude / dv_y, mixed fraction, overturned fraction) of one snapshot;
-    dense: the IDs of the dense phase (the colour)."""
+    """(t / tau_KH, mode amplitude / dv_y of all particles, of the dense phase and of the light
+    phase, mixed fraction, overturned fraction) of one snapshot; dense: the IDs of the dense
+    phase (the colour)."""
     snap = load_snapshot(path)
     volume = snap.mass / snap.density
-    amplitude = mode_amplitude(snap.pos, snap.vel, volume, setup.wavelength, setup.interfaces,
-                               setup.box[1])
     colour = np.isin(snap.ids, dense)
+
+    def amplitude(chosen):
+        return mode_amplitude(snap.pos[chosen], snap.vel[chosen], volume[chosen], setup.wavelength,
+                              setup.interfaces, setup.box[1]) / setup.perturbation
+
+    everyone = np.ones_like(colour)
     mixed = mixed_fraction(snap.pos, colour, snap.box, int(num_ngb))
     overturned = overturned_fraction(snap.pos, colour, snap.box, colour_cell(setup), setup.interfaces)
-    return snap.time / setup.tau_kh, amplitude / setup.perturbation, mixed, overturned
+    return (snap.time / setup.tau_kh, amplitude(everyone), amplitude(colour), amplitude(~colour),
+            mixed, overturned)
 
 
 def entropy_slice(path, pixels):
@@ -171,7 +185,7 @@ class KelvinHelmholtz(Problem):
         anchor = np.interp(FIT_WINDOW[0], first[0], first[1])
         reference = (t, anchor * np.exp(t - FIT_WINDOW[0]), "linear theory, exp(t / tau_KH)")
         names = [f"{self.name}_mode.png", f"{self.name}_mixing.png", f"{self.name}_entropy.png",
-                 f"{self.name}_overturned.png"]
+                 f"{self.name}_overturned.png", f"{self.name}_mode_phases.png"]
         figures.time_series(amp, "t / tau_KH", "mode amplitude / dv_y", out_dir / names[0],
                             f"{self.name}: seeded v_y mode", logy=True, reference=reference)
         figures.time_series({k: (s[0], s[2]) for k, s in series.items()}, "t / tau_KH",
@@ -179,6 +193,10 @@ class KelvinHelmholtz(Problem):
         figures.time_series({k: (s[0], s[3]) for k, s in series.items()}, "t / tau_KH",
                             "overturned fraction of the interface", out_dir / names[3],
                             f"{self.name}: rolls (wrapped at >= {WRAPPED_FRACTION})")
+        phases = {f"{k}, {phase}": (s[0], s[column]) for k, s in series.items()
+                  for phase, column in (("dense", 4), ("light", 5))}
+        figures.time_series(phases, "t / tau_KH", "mode amplitude / dv_y", out_dir / names[4],
+                            f"{self.name}: seeded v_y mode in each phase", logy=True, reference=reference)
         self.plot_maps(results, setup, out_dir / names[2])
         return names
 
@@ -209,19 +227,24 @@ def run_measures(result):
     """Metrics of one run and its (t / tau, amplitude, mixed, overturned) series."""
     ctx = result.spec.context
     snaps = result.snapshots()
-    dense = dense_ids(snaps[0], ctx["setup"])
+    dense = dense_ids(result.directory / "ic.hdf5")
     rows = np.array([snapshot_measures(s, ctx["setup"], dense, ctx["num_ngb"]) for s in snaps])
-    t, amplitude, mixed, overturned = rows.T
+    t, amplitude, amplitude_dense, amplitude_light, mixed, overturned = rows.T
     rate, error = fit_growth_rate(t, amplitude, FIT_WINDOW)  # per tau_KH: linear theory gives 1
     late, late_error = fit_growth_rate(t, amplitude, LATE_WINDOW)
     wrapped = wrap_time(t, overturned)
     metrics = {"t_over_tau": t.tolist(), "mode_amplitude": amplitude.tolist(),
+               "mode_amplitude_dense": amplitude_dense.tolist(),
+               "mode_amplitude_light": amplitude_light.tolist(),
                "mixed_fraction": mixed.tolist(), "overturned_fraction": overturned.tolist(),
                "growth_rate_over_linear": rate, "growth_rate_error": error,
                "late_growth_rate_over_linear": late, "late_growth_rate_error": late_error,
+               "phase_growth_rate_over_linear": {
+                   phase: list(fit_growth_rate(t, m, FIT_WINDOW))
+                   for phase, m in (("dense", amplitude_dense), ("light", amplitude_light))},
                "wrap_time_tau": wrapped,
                "wrapped_by_3_tau": None if t[-1] < WRAP_BY and wrapped is None
                else wrapped is not None and wrapped <= WRAP_BY,
                "end_time_tau": float(t[-1]),
                "final_mixed_fraction": float(mixed[-1]), "wall_seconds": result.wall_seconds}
-    return metrics, (t, amplitude, mixed, overturned)
+    return metrics, (t, amplitude, mixed, overturned, amplitude_dense, amplitude_light)
