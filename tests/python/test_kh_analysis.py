@@ -1,6 +1,10 @@
-"""psph_tools.kh (linear growth rate, McNally mode amplitude, fitted growth) and
-psph_tools.mixing (colour-mixing fraction) on synthetic particle sets with known answers."""
+"""psph_tools.kh (linear growth rate, McNally mode amplitude, fitted growth), psph_tools.mixing
+(colour-mixing fraction) on synthetic particle sets with known answers, and the KH suite's
+colour of a seeded IC."""
 
+from dataclasses import replace
+
+import h5py
 import numpy as np
 import pytest
 
@@ -141,9 +145,7 @@ def test_dense_ids_are_the_dense_phase_of_a_displaced_ic(tmp_path):
     # several particle layers) carries particles across the interface planes, so a colour from
     # the positions is wrong there. The dense particles are the 4x more massive ones, which
     # dense_ids must return from the IC's A alone, all of them and no others.
-    from dataclasses import replace
-    import h5py
-    from psph_tools.suite import kh
+    from psph_tools.suite import kh  # puts ics/ on sys.path for make_kh
     import make_kh
     setup = replace(make_kh.setup_for("fig6", "ci"), layout="bcc", seed="eigenmode")
     kh.kh_ic_writer(setup, 32, "pressure-entropy")(tmp_path / "ic.hdf5")

@@ -224,7 +224,8 @@ def wrap_time(t, overturned):
 
 
 def run_measures(result):
-    """Metrics of one run and its (t / tau, amplitude, mixed, overturned) series."""
+    """Metrics of one run and its (t / tau, amplitude, mixed, overturned, dense-phase amplitude,
+    light-phase amplitude) series."""
     ctx = result.spec.context
     snaps = result.snapshots()
     dense = dense_ids(result.directory / "ic.hdf5")
