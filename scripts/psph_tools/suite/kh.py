@@ -124,10 +124,9 @@ def snapshot_measures(path, setup, dense, num_ngb):
         return mode_amplitude(snap.pos[chosen], snap.vel[chosen], volume[chosen], setup.wavelength,
                               setup.interfaces, setup.box[1]) / setup.perturbation
 
-    everyone = np.ones_like(colour)
     mixed = mixed_fraction(snap.pos, colour, snap.box, int(num_ngb))
     overturned = overturned_fraction(snap.pos, colour, snap.box, colour_cell(setup), setup.interfaces)
-    return (snap.time / setup.tau_kh, amplitude(everyone), amplitude(colour), amplitude(~colour),
+    return (snap.time / setup.tau_kh, amplitude(slice(None)), amplitude(colour), amplitude(~colour),
             mixed, overturned)
 
 
@@ -161,14 +160,11 @@ class KelvinHelmholtz(Problem):
                         context) for f in formulations]
 
     def analyse(self, results, out_dir):
-        runs, series = {}, {}
-        for r in results:
-            if r.ok:
-                runs[r.spec.label], series[r.spec.label] = run_measures(r)
+        runs = {r.spec.label: run_measures(r) for r in results if r.ok}
         if not runs:
             return {"runs": {}}, []
         setup = results[0].spec.context["setup"]
-        figures_written = self.plot(results, series, setup, out_dir)
+        figures_written = self.plot(results, runs, setup, out_dir)
         summary = {"tau_kh": setup.tau_kh, "linear_growth_rate": 1.0 / setup.tau_kh,
                    "fit_window_tau": list(FIT_WINDOW), "late_window_tau": list(LATE_WINDOW),
                    "wavelength": setup.wavelength,
@@ -176,25 +172,29 @@ class KelvinHelmholtz(Problem):
                    "particles": setup.particles, "wrapped_fraction_threshold": WRAPPED_FRACTION}
         return {"runs": runs, **summary}, figures_written
 
-    def plot(self, results, series, setup, out_dir):
-        """The mode-amplitude, mixing, overturned-fraction and entropy-map figures; returns
-        their file names."""
-        amp = {k: (s[0], s[1]) for k, s in series.items()}
-        t = np.linspace(0.0, max(s[0][-1] for s in series.values()), 50)
-        first = next(iter(series.values()))
-        anchor = np.interp(FIT_WINDOW[0], first[0], first[1])
+    def plot(self, results, runs, setup, out_dir):
+        """The mode-amplitude, mixing, overturned-fraction and entropy-map figures of the runs'
+        metrics (run_measures); returns their file names."""
+
+        def curves(key):
+            return {k: (m["t_over_tau"], m[key]) for k, m in runs.items()}
+
+        t = np.linspace(0.0, max(m["t_over_tau"][-1] for m in runs.values()), 50)
+        first = next(iter(runs.values()))
+        anchor = np.interp(FIT_WINDOW[0], first["t_over_tau"], first["mode_amplitude"])
         reference = (t, anchor * np.exp(t - FIT_WINDOW[0]), "linear theory, exp(t / tau_KH)")
         names = [f"{self.name}_mode.png", f"{self.name}_mixing.png", f"{self.name}_entropy.png",
                  f"{self.name}_overturned.png", f"{self.name}_mode_phases.png"]
-        figures.time_series(amp, "t / tau_KH", "mode amplitude / dv_y", out_dir / names[0],
-                            f"{self.name}: seeded v_y mode", logy=True, reference=reference)
-        figures.time_series({k: (s[0], s[2]) for k, s in series.items()}, "t / tau_KH",
-                            "mixed fraction", out_dir / names[1], f"{self.name}: colour mixing")
-        figures.time_series({k: (s[0], s[3]) for k, s in series.items()}, "t / tau_KH",
+        figures.time_series(curves("mode_amplitude"), "t / tau_KH", "mode amplitude / dv_y",
+                            out_dir / names[0], f"{self.name}: seeded v_y mode", logy=True,
+                            reference=reference)
+        figures.time_series(curves("mixed_fraction"), "t / tau_KH", "mixed fraction",
+                            out_dir / names[1], f"{self.name}: colour mixing")
+        figures.time_series(curves("overturned_fraction"), "t / tau_KH",
                             "overturned fraction of the interface", out_dir / names[3],
                             f"{self.name}: rolls (wrapped at >= {WRAPPED_FRACTION})")
-        phases = {f"{k}, {phase}": (s[0], s[column]) for k, s in series.items()
-                  for phase, column in (("dense", 4), ("light", 5))}
+        phases = {f"{k}, {phase}": (m["t_over_tau"], m[f"mode_amplitude_{phase}"])
+                  for k, m in runs.items() for phase in ("dense", "light")}
         figures.time_series(phases, "t / tau_KH", "mode amplitude / dv_y", out_dir / names[4],
                             f"{self.name}: seeded v_y mode in each phase", logy=True, reference=reference)
         self.plot_maps(results, setup, out_dir / names[2])
@@ -224,8 +224,7 @@ def wrap_time(t, overturned):
 
 
 def run_measures(result):
-    """Metrics of one run and its (t / tau, amplitude, mixed, overturned, dense-phase amplitude,
-    light-phase amplitude) series."""
+    """Metrics of one run: its series against t / tau_KH and the numbers fitted to them."""
     ctx = result.spec.context
     snaps = result.snapshots()
     dense = dense_ids(result.directory / "ic.hdf5")
@@ -248,4 +247,4 @@ def run_measures(result):
                else wrapped is not None and wrapped <= WRAP_BY,
                "end_time_tau": float(t[-1]),
                "final_mixed_fraction": float(mixed[-1]), "wall_seconds": result.wall_seconds}
-    return metrics, (t, amplitude, mixed, overturned, amplitude_dense, amplitude_light)
+    return metrics
