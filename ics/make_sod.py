@@ -28,44 +28,21 @@ the same factor: the kernel volumes m / rho_kernel of the particles add up to mo
 """
 
 import argparse
+import sys
+from pathlib import Path
 
 import numpy as np
 
-from gadget_hdf5 import write_ic
-from lattice import bcc_lattice, support_radius, wrap_into_box
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+from gadget_hdf5 import write_ic  # noqa: E402
+from lattice import bcc_lattice, support_radius, wrap_into_box  # noqa: E402
+from psph_tools.lattice_kernel_sums import bcc_kernel_density_ratio  # noqa: E402
 
 BOX = (2.0, 0.5, 0.5)
 INTERFACE_X = 1.0
 DENSE = {"rho": 1.0, "p": 1.0}
 LIGHT = {"rho": 0.125, "p": 0.1}
 SIZES = {"ci": 8, "small": 16, "paper": 24}  # n_left; "paper": 55296 dense particles
-
-
-def cubic_spline_w(q):
-    """The cubic spline of psph (include/psph/kernels/cubic_spline.hpp; Monaghan & Lattanzio
-    1985 in the GADGET-2 normalisation, Springel 2005 eq. 4), support radius 1."""
-    t = np.clip(1.0 - q, 0.0, None)
-    return 8.0 / np.pi * np.where(q < 0.5, 1.0 - 6.0 * q**2 + 6.0 * q**3, 2.0 * t**3)
-
-
-def bcc_kernel_density_ratio(num_ngb):
-    """rho_kernel / rho of an infinite BCC lattice: the brute-force kernel sum over the lattice
-    with h from the neighbour-number constraint (4 pi / 3) h^3 sum_j W_ij = N_ngb (Hopkins 2012
-    eq. 3 with x~ = 1, psph's SmoothingLengthWeight number), solved by bisection. Scale-free, so
-    one number for both regions of the tube."""
-    cells = np.arange(-5, 6)
-    grid = np.stack(np.meshgrid(cells, cells, cells, indexing="ij"), axis=-1).reshape(-1, 3)
-    r = np.linalg.norm(np.concatenate([grid, grid + 0.5]), axis=1)  # cell side 1: n = 2
-
-    def n_of_h(h):
-        return 4.0 * np.pi / 3.0 * np.sum(cubic_spline_w(r / h))
-
-    lo, hi = 0.5, 4.0  # N(h) rises through every N_ngb of interest; h = 4 needs |cells| <= 5
-    for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if n_of_h(mid) < num_ngb else (lo, mid)
-    h = 0.5 * (lo + hi)
-    return np.sum(cubic_spline_w(r / h)) / h**3 / 2.0
 
 
 def cross_section_cells(n_left, cross_section):
