@@ -25,7 +25,9 @@ had started 0.005 late, head ahead and interior slow by ~0.1 h) and the shock (~
 the bias any smeared shock has: u* times the mass it spreads ahead of the exact front), and
 neither is reduced by the viscosity scheme, its parameters, the timestep or conduction (swept at
 this resolution on a 2 x 0.25 x 0.25 tube that reproduces these numbers to five digits; the one
-lead is pressure-energy's fan share, 0.0062 against 0.008, docs/sod.md). L1(v_x)
+lead is pressure-energy's fan share, 0.0062 against 0.008, docs/sod.md); nor by the kernel's
+consistency: the quintic spline at 128 neighbours, with a tenth of the cubic spline's lattice
+gradient error, measures the same 0.017 and 0.018 (docs/sod.md, "The lattice's gradient error"). L1(v_x)
 converges at order 0.8-0.9 in n_left, so 0.016 needs n_left ~25 (pressure-entropy) and ~27
 (density-entropy) with this kernel and neighbour number (docs/sod.md, "At the paper's
 resolution").
