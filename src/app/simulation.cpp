@@ -227,7 +227,9 @@ void Simulation::inject_energy() {
 // Density of the active particles and their neighbours (the active ghosts' owned neighbours
 // included), forces of the active particles.
 void Simulation::compute_hydro(const std::vector<std::uint32_t>& active) {
-  density_phase(stepper_.density_set(p_, tree_, active, ghost_steps({})), true);
+  std::vector<std::uint32_t> set;
+  timers_.time("density", [&] { set = stepper_.density_set(p_, tree_, active, ghost_steps({})); });
+  density_phase(set, true);
   force_phase(active);
 }
 

@@ -119,6 +119,7 @@ std::vector<std::uint32_t> HierarchicalStepper::active_ghosts(std::size_t owned)
   return list;
 }
 
+// Marks every particle within max(h_i, h_j) of a particle of `which` (one walk per particle).
 void HierarchicalStepper::mark_neighbours(const Particles& p, const Octree& tree,
                                           std::span<const std::uint32_t> which,
                                           std::vector<std::uint8_t>& in_set) const {
@@ -134,14 +135,43 @@ void HierarchicalStepper::mark_neighbours(const Particles& p, const Octree& tree
   }
 }
 
+// The same relation seen from the other side: every owned particle that is active (flag) or has
+// an active particle (owned or ghost, flag) within max(h_i, h_j). One walk per inactive particle.
+void HierarchicalStepper::mark_near_active(const Particles& p, const Octree& tree,
+                                           std::size_t owned,
+                                           const std::vector<std::uint8_t>& active_flag,
+                                           std::vector<std::uint8_t>& in_set) const {
+  const auto n = static_cast<std::int64_t>(owned);
+#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
+  for (std::int64_t j = 0; j < n; ++j) {
+    bool near = active_flag[j] != 0;
+    if (!near)
+      tree.for_each_symmetric({p.pos[0][j], p.pos[1][j], p.pos[2][j]}, p.h[j],
+                              [&](std::uint32_t k, double, double, double, double) {
+                                near = near || active_flag[k] != 0;
+                              });
+    in_set[j] = near ? 1 : 0;
+  }
+}
+
+// The pair relation r < max(h_i, h_j) is symmetric and both walks read the same tree, so walking
+// from the active particles or from the inactive ones gives the same set: the fewer walks win.
 std::vector<std::uint32_t> HierarchicalStepper::density_set(
     const Particles& p, const Octree& tree, std::span<const std::uint32_t> active,
     const GhostSteps& ghosts) const {
   const std::size_t owned = ghosts.owned_of(p.size());
   if (active.size() == owned) return {active.begin(), active.end()};
+  const std::vector<std::uint32_t> ghosts_active = active_ghosts(owned);
   std::vector<std::uint8_t> in_set(p.size(), 0);
-  mark_neighbours(p, tree, active, in_set);
-  mark_neighbours(p, tree, active_ghosts(owned), in_set);
+  if (active.size() + ghosts_active.size() <= owned - active.size()) {
+    mark_neighbours(p, tree, active, in_set);
+    mark_neighbours(p, tree, ghosts_active, in_set);
+  } else {
+    std::vector<std::uint8_t> active_flag(p.size(), 0);
+    for (const std::uint32_t i : active) active_flag[i] = 1;
+    for (const std::uint32_t g : ghosts_active) active_flag[g] = 1;
+    mark_near_active(p, tree, owned, active_flag, in_set);
+  }
   std::vector<std::uint32_t> set;
   for (std::size_t j = 0; j < owned; ++j)
     if (in_set[j]) set.push_back(static_cast<std::uint32_t>(j));

@@ -79,6 +79,8 @@ class HierarchicalStepper {
   // pressure-energy: |dE/E| 1.4e-3 with drifted sums, 3.6e-4 recomputed).
   // With ghosts, the active ghosts mark their owned neighbours too and only owned particles are
   // returned (the halo is symmetric, so every active neighbour of an owned particle is here).
+  // The tree walks start from the active particles or, when most are active, from the inactive
+  // ones (each looks for an active neighbour): the same set for fewer walks.
   std::vector<std::uint32_t> density_set(const Particles& p, const Octree& tree,
                                          std::span<const std::uint32_t> active,
                                          const GhostSteps& ghosts = {}) const;
@@ -92,6 +94,9 @@ class HierarchicalStepper {
   void mark_neighbours(const Particles& p, const Octree& tree,
                        std::span<const std::uint32_t> which,
                        std::vector<std::uint8_t>& in_set) const;
+  void mark_near_active(const Particles& p, const Octree& tree, std::size_t owned,
+                        const std::vector<std::uint8_t>& active_flag,
+                        std::vector<std::uint8_t>& in_set) const;
 
   TimestepConfig cfg_;
   HydroConfig hydro_cfg_;
