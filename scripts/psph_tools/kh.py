@@ -19,6 +19,7 @@ sum e_i^2 V_i the seed returns dv_y, up to the lattice sampling of sin^2 and e^2
 """
 
 import numpy as np
+from scipy.stats import linregress
 
 
 def kh_growth_rate(rho_1, rho_2, dv, wavelength):
@@ -56,16 +57,13 @@ def mode_amplitude(pos, vel, volume, wavelength, interfaces, box_y=None):
 def fit_growth_rate(times, amplitudes, window):
     """(slope, standard error) of the least-squares line through ln M against t for
     window[0] <= t <= window[1]: the measured exponential growth rate (both NaN with fewer than
-    three points or non-positive amplitudes). The error is the textbook one for independent
-    residuals, s / sqrt(sum (t - mean t)^2) with s^2 = RSS / (n - 2); the residuals of a KH run
-    (sound waves in the mode) are correlated over a few snapshots, so read it as a scale of the
-    scatter, not as a confidence interval."""
+    three points or non-positive amplitudes). The error is scipy.stats.linregress's, the textbook
+    one for independent residuals, s / sqrt(sum (t - mean t)^2) with s^2 = RSS / (n - 2); the
+    residuals of a KH run (sound waves in the mode) are correlated over a few snapshots, so read
+    it as a scale of the scatter, not as a confidence interval."""
     t, m = np.asarray(times, dtype=float), np.asarray(amplitudes, dtype=float)
     keep = (t >= window[0]) & (t <= window[1]) & (m > 0.0)
     if np.count_nonzero(keep) < 3:
         return float("nan"), float("nan")
-    t, y = t[keep], np.log(m[keep])
-    slope, intercept = np.polyfit(t, y, 1)
-    residuals = y - (slope * t + intercept)
-    spread = np.sum((t - t.mean()) ** 2)
-    return float(slope), float(np.sqrt(np.sum(residuals ** 2) / (t.size - 2) / spread))
+    fit = linregress(t[keep], np.log(m[keep]))
+    return float(fit.slope), float(fit.stderr)

@@ -21,6 +21,7 @@ import argparse
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from psph_tools.kernels import KERNELS, kernel_function
 
@@ -53,14 +54,11 @@ def _neighbour_offsets(stretch, support_bound):
 
 
 def _support_radius(w, r, num_ngb, lo, hi):
-    """h with (4 pi / 3) sum_j w(r_j / h) = N_ngb (the self term included), by bisection; the
-    left side rises with h through every N_ngb of interest."""
-    def count(h):
-        return 4.0 * np.pi / 3.0 * (np.sum(w(r / h)) + w(0.0))
-    for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if count(mid) < num_ngb else (lo, mid)
-    return 0.5 * (lo + hi)
+    """h in [lo, hi] with (4 pi / 3) sum_j w(r_j / h) = N_ngb (the self term included); the
+    left side rises with h, from below N_ngb at lo to above it at hi."""
+    def excess(h):
+        return 4.0 * np.pi / 3.0 * (np.sum(w(r / h)) + w(0.0)) - num_ngb
+    return brentq(excess, lo, hi, xtol=1e-15, rtol=4.0 * np.finfo(float).eps)
 
 
 def stretched_bcc_kernel_sums(num_ngb, stretch=1.0, kernel="cubic-spline"):
