@@ -28,9 +28,9 @@ stiffness, with the cubic spline, makes it unstable at 32 neighbours (noise reac
 stable; BCC / BCC grows faster than BCC / cubic with it (0.83 and 0.76 of linear over
 0.5-1.5 tau_KH in a quarter box); the v_y-only Wengen seed is half sound, which crosses the fit
 window (0.59 of linear there with the same kernel and lattices). Fig. 6 takes the Wengen choice
-without a comparison of its own (its light phase is the Wengen one; support 6.7 kpc < 8 kpc at small). Everything
-else keeps the cubic spline with 32 neighbours (ci: inside the CI time budget; the paper's
-Fig. 4 finds no kernel difference for this test), the BCC / cubic lattices
+without a comparison of its own (its light phase is the Wengen one; support 6.7 kpc < 8 kpc at
+small). Everything else keeps the cubic spline with 32 neighbours (ci: inside the CI time
+budget; the paper's Fig. 4 finds no kernel difference for this test), the BCC / cubic lattices
 and the Wengen seed; the Fig. 5 variant uses the quintic spline with 128 neighbours (the
 paper's good case) except at size ci, where its support would exceed half the 16 kpc depth.
 """
