@@ -34,8 +34,9 @@ foreach(src ${PSPH_UNIT_TESTS})
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE psph_core GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    # Each case takes seconds (tens under ASan): 300 s fails a hang without stalling the run.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                         PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+                         PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 300)
   endif()
 endforeach()
 
@@ -44,6 +45,8 @@ file(GLOB PSPH_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
 foreach(script ${PSPH_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR})
+  # Each script runs psph on small files, about a minute in all (several under ASan).
+  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # MPI tests (tests/mpi): the domain's GoogleTest programs, and the rank-agreement runs of the ci

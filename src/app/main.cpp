@@ -1,7 +1,7 @@
 // psph: the command line. Parses options, starts MPI, runs a parameter file, and turns errors
 // into one printed line and an exit status: 0 finished, 2 bad input, 3 failed run (or out of
-// memory), 4 stopped by SIGTERM/SIGUSR1 after writing a restart set (resubmit with -r),
-// 1 internal error.
+// memory), 4 stopped by SIGTERM/SIGINT/SIGUSR1 after writing a restart set (resubmit with -r),
+// 5 ended at once by a second SIGTERM/SIGINT (restart_signals.hpp), 1 internal error.
 #include <mpi.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 #include <exception>
 #include <string>
 
+#include "psph/app/mpi_io_components.hpp"
 #include "psph/app/run.hpp"
 #include "psph/core/error.hpp"
 #include "psph/params/docs.hpp"
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  psph::choose_mpi_io_components();
   MPI_Init(&argc, &argv);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

@@ -71,6 +71,11 @@ std::uint64_t IoRanks::min(std::uint64_t value) const {
   return value;
 }
 
+std::uint64_t IoRanks::from_root(std::uint64_t value) const {
+  if (size_ > 1) MPI_Bcast(&value, 1, MPI_UINT64_T, 0, comm());
+  return value;
+}
+
 void IoRanks::barrier() const {
   if (size_ > 1) MPI_Barrier(comm());
 }

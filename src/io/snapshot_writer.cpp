@@ -51,12 +51,12 @@ struct Column {
 std::vector<Part> plan_parts(const fs::path& path, const IdOrder& order, const IoRanks& ranks,
                              int num_files) {
   const RowRange mine{order.first(), order.size()};
+  const auto root_pid = ranks.from_root(static_cast<std::uint64_t>(::getpid()));
   std::vector<Part> parts(static_cast<std::size_t>(num_files));
   for (int k = 0; k < num_files; ++k) {
     Part& part = parts[k];
     part.final_name = snapshot_file_name(path, k, num_files);
-    part.temporary = part.final_name;
-    part.temporary += ".tmp";
+    part.temporary = temporary_file_name(part.final_name, root_pid);
     part.rows = even_share(order.total(), k, num_files);
     const bool member = part.rows.count == 0 ? ranks.is_root() : overlap(part.rows, mine).count > 0;
     part.writers = ranks.subgroup(member);
@@ -241,6 +241,10 @@ void write_parts(const fs::path& path, const Particles& p, std::size_t n, const 
   ranks.all_or_none([&] { check_fields(p, n, info, path); });
   const IdOrder order(std::span(p.id).first(n), ranks);
   std::vector<Part> parts = plan_parts(path, order, ranks, num_files);
+  ranks.all_or_none([&] {
+    if (ranks.is_root())
+      for (const Part& part : parts) remove_leftover_temporaries(part.final_name);
+  });
   try {
     step(parts, ranks, "", hook, create_file);
     write_groups(parts, ranks, order.total(), info, hook);

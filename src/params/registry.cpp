@@ -134,7 +134,7 @@ void append_restart(std::vector<Spec>& t) {
   t.push_back({.name = "CpuTimeBetRestartFile", .type = Type::real, .unit = "s",
                .presence = default_value("3600"), .min = above(0.0),
                .doc = "Wall-clock seconds between restart sets (OutputDir/restart/), which are "
-                      "also written at the end of the run and on SIGTERM or SIGUSR1."});
+                      "also written at the end of the run and on SIGTERM, SIGINT or SIGUSR1."});
   t.push_back({.name = "RestartEveryNSteps", .type = Type::integer, .unit = "",
                .presence = default_value("0"), .min = at_least(0.0),
                .doc = "Also write a restart set every this many steps (0: never); for tests "

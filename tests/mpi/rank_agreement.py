@@ -43,8 +43,9 @@ def run(psph, source, problem, ic, out, ranks, overrides):
     param_file = out.parent / f"{out.name}.param"
     param_file.write_text("\n".join(lines) + "\n")
     env = dict(os.environ, OMP_NUM_THREADS="1")
+    # ctest stops the whole script after 900 s; one run hanging fails here first, with its name.
     result = subprocess.run(mpirun_command(ranks, [str(psph), str(param_file)], direct_single_rank=True), env=env,
-                            capture_output=True, text=True)
+                            capture_output=True, text=True, timeout=600)
     if result.returncode != 0:
         raise SystemExit(f"psph on {ranks} ranks failed ({result.returncode}):\n{result.stderr}")
     return result.stdout

@@ -48,10 +48,16 @@ def psph_binary():
     return path
 
 
-def _run_psph(workdir, ic, ranks=1, threads=1, **params):
+# The limit of one run_psph run: the longest (the ci Sod and Sedov runs) take about a minute on
+# one core of a quiet machine, so a run still going after 10 minutes has hung.
+RUN_TIMEOUT_S = 600
+
+
+def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params):
     """Run psph on `ic` with the given parameters (Key=value) in workdir; returns the output dir.
 
-    Raises AssertionError with psph's stderr if the run fails.
+    Raises AssertionError with psph's stderr if the run fails or is not done within timeout
+    seconds (then it is killed).
     """
     import os
     import subprocess
@@ -65,14 +71,19 @@ def _run_psph(workdir, ic, ranks=1, threads=1, **params):
     cmd = [str(psph_binary()), str(param_file)]
     cmd = mpirun_command(ranks, cmd, direct_single_rank=True)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
+    try:
+        result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env,
+                                timeout=timeout)
+    except subprocess.TimeoutExpired as e:
+        raise AssertionError(f"psph still running after {timeout} s (hung?):\n{e.stderr}") from e
     assert result.returncode == 0, f"psph failed ({result.returncode}):\n{result.stderr}"
     return out
 
 
 @pytest.fixture(scope="session")
 def run_psph():
-    """Factory fixture: run_psph(workdir, ic, ranks=1, threads=1, **params) -> output directory."""
+    """Factory fixture: run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params)
+    -> output directory."""
     return _run_psph
 
 

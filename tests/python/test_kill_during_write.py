@@ -1,6 +1,6 @@
 """Kill during write: SIGKILL at any moment never leaves a half-written snapshot under its name.
 
-psph writes each snapshot to <name>.tmp, syncs it and only then renames it to <name>
+psph writes each snapshot to <name>.<pid>.tmp, syncs it and only then renames it to <name>
 (docs/snapshot-format.md). So wherever a run is killed, every snapshot_NNN.hdf5 in OutputDir is
 complete: it opens, every PartType0 dataset has one row per particle, and its data equal bit for
 bit those of the same snapshot of an uninterrupted run (one rank, one thread: psph is
@@ -50,7 +50,8 @@ def kill_once(workdir, ic, rng, wall_time, write_of=None):
     if write_of is None:
         time.sleep(rng.uniform(0.0, wall_time))
     else:
-        wait_for(proc, out / f"snapshot_{write_of:03d}.hdf5.tmp", time.monotonic() + RUN_TIMEOUT_S)
+        temporary = out / f"snapshot_{write_of:03d}.hdf5.{proc.pid}.tmp"  # proc is psph itself
+        wait_for(proc, temporary, time.monotonic() + RUN_TIMEOUT_S)
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=RUN_TIMEOUT_S)
     tmp_left = out.is_dir() and any(p.suffix == ".tmp" for p in out.iterdir())

@@ -350,9 +350,9 @@ def kill_when(proc, path, deadline):
 
 
 def test_kill_during_a_write_keeps_the_previous_set(tmp_path, sedov_ic, reference, seed):
-    """SIGKILL inside a restart-set write (restart.new/ exists) or a snapshot write (.tmp
-    exists): the last complete set continues the run bit for bit. Sets every step, so that
-    most of the run is spent writing them."""
+    """SIGKILL inside a restart-set write (restart.new/ exists) or a snapshot write (its
+    .<pid>.tmp exists): the last complete set continues the run bit for bit. Sets every step, so
+    that most of the run is spent writing them."""
     rng = random.Random(seed + 4)
     inside = {"restart set": 0, "snapshot": 0}
     for trial in range(2):
@@ -365,7 +365,9 @@ def test_kill_during_a_write_keeps_the_previous_set(tmp_path, sedov_ic, referenc
             kind, target = "restart set", out / "restart.new"
             wait_for_step(proc, rng.randrange(2, steps_of(reference) - 1))
         else:
-            kind, target = "snapshot", out / f"snapshot_00{rng.randrange(1, 4)}.hdf5.tmp"
+            # 1 rank runs directly: proc is psph, whose process ID names the temporary file.
+            name = f"snapshot_00{rng.randrange(1, 4)}.hdf5.{proc.pid}.tmp"
+            kind, target = "snapshot", out / name
         inside[kind] += kill_when(proc, target, time.monotonic() + TIMEOUT_S)
         context = f"seed {seed}, trial {trial}: SIGKILL once {target.name} existed"
         assert (out / "restart").is_dir() or (out / "restart.old").is_dir(), context

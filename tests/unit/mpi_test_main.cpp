@@ -6,6 +6,8 @@
 
 #include <cstdio>
 
+#include "psph/app/mpi_io_components.hpp"
+
 namespace {
 
 class FailuresOnly : public ::testing::EmptyTestEventListener {
@@ -25,6 +27,7 @@ class FailuresOnly : public ::testing::EmptyTestEventListener {
 }  // namespace
 
 int main(int argc, char** argv) {
+  psph::choose_mpi_io_components();  // as psph itself does
   MPI_Init(&argc, &argv);
   ::testing::InitGoogleTest(&argc, argv);
   int rank = 0;

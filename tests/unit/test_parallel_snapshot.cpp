@@ -37,6 +37,13 @@ int world_rank() {
   MPI_Comm_rank(MPI_COMM_WORLD, &r);
   return r;
 }
+
+// Collective: rank 0's process ID, which names a write's temporary files (snapshot_files.hpp).
+std::uint64_t root_pid() {
+  auto pid = static_cast<std::uint64_t>(getpid());
+  MPI_Bcast(&pid, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  return pid;
+}
 int world_size() {
   int s = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &s);
@@ -263,7 +270,7 @@ TEST_F(ParallelIo, DatasetsAndAttributesAreTheBytesOfTheSerialWriter) {
     }
     MPI_Barrier(MPI_COMM_WORLD);
   }
-  EXPECT_FALSE(fs::exists(dir_ / "parallel.hdf5.tmp"));
+  EXPECT_FALSE(fs::exists(temporary_file_name(dir_ / "parallel.hdf5", root_pid())));
 }
 
 TEST_F(ParallelIo, RowsFollowTheirIds) {
@@ -388,7 +395,8 @@ TEST_F(ParallelIo, UnwritableDirectoryFailsOnEveryRankWithOneLine) {
     what = e.what();
   }
   EXPECT_EQ(what, rank0_string(what));
-  EXPECT_EQ(what.rfind(target.string() + ".tmp: cannot create file", 0), 0u) << what;
+  EXPECT_EQ(what.rfind(temporary_file_name(target, root_pid()).string() + ": cannot create file", 0), 0u)
+      << what;
   EXPECT_EQ(what.find('\n'), std::string::npos) << what;
 }
 

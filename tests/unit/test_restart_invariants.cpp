@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <fstream>
 #include <random>
@@ -93,6 +94,22 @@ TEST(StopSignals, AreRecordedNotActedOn) {
   EXPECT_EQ(received_stop_signal(), SIGTERM);
   EXPECT_STREQ(stop_signal_name(SIGTERM), "SIGTERM");
   EXPECT_STREQ(stop_signal_name(SIGUSR1), "SIGUSR1");
+}
+
+// A second SIGTERM or SIGINT (a SIGUSR1 before does not count) ends the process at once.
+TEST(StopSignalsDeathTest, ASecondTerminateSignalEndsTheProcessAtOnce) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  for (const int signal : {SIGTERM, SIGINT}) {
+    EXPECT_EXIT(
+        {
+          install_stop_signal_handlers();
+          std::raise(SIGUSR1);
+          std::raise(signal);
+          std::raise(signal);
+          std::exit(0);
+        },
+        ::testing::ExitedWithCode(exit_forced_stop), "second SIG(TERM|INT): ended at once");
+  }
 }
 
 ConservedTotals awkward_totals(int k) {

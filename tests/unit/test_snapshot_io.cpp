@@ -2,10 +2,12 @@
 // bitwise round trip through the IC reader, unit metadata, and atomic replacement on failure.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
@@ -227,7 +229,7 @@ TEST_F(SnapshotIo, FaultAtAnyStepLeavesNoFile) {
     };
     EXPECT_THROW(write_snapshot(target, p, test_info(), fault), std::runtime_error) << victim;
     EXPECT_FALSE(fs::exists(target)) << victim;
-    EXPECT_FALSE(fs::exists(dir_ / "snap.hdf5.tmp")) << victim;
+    EXPECT_FALSE(fs::exists(temporary_file_name(dir_ / "snap.hdf5", getpid()))) << victim;
   }
 }
 
@@ -240,7 +242,7 @@ TEST_F(SnapshotIo, FailedRewriteKeepsThePreviousCompleteFile) {
   };
   EXPECT_THROW(write_snapshot(target, second, test_info(), fault), std::runtime_error);
   EXPECT_EQ(read_initial_conditions(target.string()).particles.id, first.id);
-  EXPECT_FALSE(fs::exists(dir_ / "snap.hdf5.tmp"));
+  EXPECT_FALSE(fs::exists(temporary_file_name(dir_ / "snap.hdf5", getpid())));
 }
 
 TEST_F(SnapshotIo, UnwritableDestinationsFailWithOneLineMessage) {
@@ -251,14 +253,25 @@ TEST_F(SnapshotIo, UnwritableDestinationsFailWithOneLineMessage) {
     FAIL() << "expected RunError";
   } catch (const RunError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find(missing_dir.string() + ".tmp: cannot create file"), std::string::npos) << what;
+    EXPECT_NE(what.find(temporary_file_name(missing_dir, getpid()).string() + ": cannot create file"), std::string::npos) << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
   // A directory in the way: the rename of the finished file fails, and the temporary goes.
   fs::create_directories(dir_ / "busy.hdf5" / "inside");
   EXPECT_THROW(write_snapshot(dir_ / "busy.hdf5", p, test_info()), RunError);
-  EXPECT_FALSE(fs::exists(dir_ / "busy.hdf5.tmp"));
+  EXPECT_FALSE(fs::exists(temporary_file_name(dir_ / "busy.hdf5", getpid())));
   EXPECT_TRUE(fs::is_directory(dir_ / "busy.hdf5"));
+}
+
+// A killed run leaves "<name>.<pid>.tmp"; the next write of <name> (say, by the restarted run,
+// another process) removes it, and nothing else.
+TEST_F(SnapshotIo, NextWriteOfASnapshotRemovesTheTemporaryOfAKilledOne) {
+  const std::vector<fs::path> left = {dir_ / "snap.hdf5.12345.tmp", dir_ / "snap.hdf5.x1.tmp",
+                                      dir_ / "snap.hdf5.tmp", dir_ / "other.hdf5.12345.tmp"};
+  for (const fs::path& path : left) std::ofstream(path) << "partial";
+  write_snapshot(dir_ / "snap.hdf5", random_particles(4, 15), test_info());
+  EXPECT_FALSE(fs::exists(left[0]));
+  for (std::size_t k = 1; k < left.size(); ++k) EXPECT_TRUE(fs::exists(left[k])) << left[k];
 }
 
 TEST_F(SnapshotIo, InconsistentParticleFieldsAreRefused) {
@@ -274,7 +287,7 @@ TEST_F(SnapshotIo, InconsistentParticleFieldsAreRefused) {
         << e.what();
   }
   EXPECT_FALSE(fs::exists(dir_ / "snap.hdf5"));
-  EXPECT_FALSE(fs::exists(dir_ / "snap.hdf5.tmp"));
+  EXPECT_FALSE(fs::exists(temporary_file_name(dir_ / "snap.hdf5", getpid())));
 }
 
 TEST_F(SnapshotIo, EmptyParticleSetRoundTrips) {

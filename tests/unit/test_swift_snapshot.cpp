@@ -3,6 +3,7 @@
 // the GADGET layout, a bitwise round trip through the IC reader, and the atomic write.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "psph/core/constants.hpp"
 #include "psph/io/initial_conditions.hpp"
 #include "psph/io/snapshot_format.hpp"
+#include "psph/io/snapshot_files.hpp"
 #include "psph/io/snapshot_writer.hpp"
 #include "psph/params/registry.hpp"
 #include "test_snapshot_fixtures.hpp"
@@ -226,7 +228,7 @@ TEST_F(SwiftSnapshot, FaultAtAnyStepLeavesNoFile) {
     };
     EXPECT_THROW(write_snapshot(dir_ / "snap.hdf5", p, swift_info(), fault), std::runtime_error);
     EXPECT_FALSE(fs::exists(dir_ / "snap.hdf5")) << victim;
-    EXPECT_FALSE(fs::exists(dir_ / "snap.hdf5.tmp")) << victim;
+    EXPECT_FALSE(fs::exists(temporary_file_name(dir_ / "snap.hdf5", getpid()))) << victim;
   }
 }
 

@@ -30,6 +30,7 @@ class IoRanks {
   std::uint64_t sum(std::uint64_t value) const;
   std::uint64_t sum_below(std::uint64_t value) const;  // the sum of value over the lower ranks
   std::uint64_t min(std::uint64_t value) const;
+  std::uint64_t from_root(std::uint64_t value) const;  // the root rank's value, on every rank
   void barrier() const;
 
   // Collective: the ranks for which member is true, as a group of their own (with a communicator

@@ -20,4 +20,16 @@ struct FileCounts {
 // num_files == 1, else "<stem>.<index><extension>" (snapshot_003.hdf5 -> snapshot_003.2.hdf5).
 std::filesystem::path snapshot_file_name(const std::filesystem::path& path, int index, int num_files);
 
+// The name a file is written under before it is renamed to final_name: "<final_name>.<pid>.tmp",
+// pid the process ID of the write's root rank. Runs alive at the same time on one machine have
+// different root processes, so no two of them ever open a file of the same name, even when they
+// write the same snapshot names in other directories (docs/reliability.md, "MPI-IO components").
+std::filesystem::path temporary_file_name(const std::filesystem::path& final_name,
+                                          std::uint64_t root_pid);
+
+// Removes the temporary files of earlier writes of final_name ("<final_name>.<digits>.tmp") that
+// were killed before their rename, e.g. by the run that a restarted run continues. Best effort:
+// a file that cannot be removed is left.
+void remove_leftover_temporaries(const std::filesystem::path& final_name);
+
 }  // namespace psph

@@ -30,7 +30,8 @@ using SnapshotWriteHook = std::function<void(const std::string& object)>;
 // offset with a collective H5Dwrite through HDF5's MPI-IO driver. num_files > 1 gives GADGET's
 // multi-file layout (snapshot_files.hpp), each file written by the ranks that hold its rows.
 //
-// Every file is written to "<name>.tmp", closed (collectively), synced and only then renamed
+// Every file is written to "<name>.<pid>.tmp" (pid: the root rank's process ID, so that the
+// temporary names of runs alive at once differ: snapshot_files.hpp), closed (collectively), synced and only then renamed
 // by rank 0, the .0 file of a multi-file snapshot last, so a file at a final name is always
 // complete. If anything fails on any rank, every rank throws the same exception (that of the
 // lowest failing rank: psph::RunError("<file>: <object>: <problem>"), or what a hook threw, as
