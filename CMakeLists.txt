@@ -47,6 +47,11 @@ if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "psph needs a parallel (MPI) HDF5: install libhdf5-openmpi-dev")
 endif()
 find_package(GSL REQUIRED)
+# FFTW 3 and its MPI interface (power spectra, src/analysis/); no CMake package file ships with
+# Debian's libfftw3-dev, so the libraries are found by name.
+find_path(FFTW3_MPI_INCLUDE_DIR fftw3-mpi.h REQUIRED)
+find_library(FFTW3_LIBRARY fftw3 REQUIRED)
+find_library(FFTW3_MPI_LIBRARY fftw3_mpi REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 

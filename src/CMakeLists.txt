@@ -2,7 +2,7 @@
 add_library(psph_core STATIC)
 target_include_directories(psph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(psph_core PUBLIC MPI::MPI_CXX OpenMP::OpenMP_CXX
-                      ${HDF5_C_LIBRARIES} GSL::gsl fmt::fmt)
+                      ${HDF5_C_LIBRARIES} GSL::gsl fmt::fmt ${FFTW3_MPI_LIBRARY} ${FFTW3_LIBRARY})
 target_include_directories(psph_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(psph_core PUBLIC PSPH_VERSION="${PROJECT_VERSION}")
 
@@ -11,7 +11,8 @@ file(GLOB_RECURSE PSPH_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tree/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/domain/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/hydro/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/timestep/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/turbulence/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 list(FILTER PSPH_CORE_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 target_sources(psph_core PRIVATE ${PSPH_CORE_SOURCES})
 

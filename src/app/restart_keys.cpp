@@ -57,7 +57,7 @@ std::map<std::string, std::string, std::less<>> parse_keys(std::string_view text
 const std::vector<std::string_view>& restart_changeable_keys() {
   static const std::vector<std::string_view> keys{
       "InitCondFile", "OutputDir", "SnapshotFileBase", "SnapshotFormat", "NumFilesPerSnapshot",
-      "OutputAccelerations", "TimeMax", "TimeBetSnapshot", "CpuTimeBetRestartFile",
+      "OutputAccelerations", "PowerSpectrumGrid", "TimeMax", "TimeBetSnapshot", "CpuTimeBetRestartFile",
       "RestartEveryNSteps"};
   return keys;
 }

@@ -23,6 +23,19 @@ std::array<double, 3> particle_extent(const Particles& p) {
   return extent;
 }
 
+// PowerSpectrumGrid: even (the r2c layout's Nyquist plane), and only on a periodic cube.
+int power_spectrum_grid(const params::ParamSet& params, const Box& box) {
+  const auto n = static_cast<int>(params.integer("PowerSpectrumGrid"));
+  if (n == 0) return 0;
+  const std::string where = params.key_location("PowerSpectrumGrid");
+  if (n % 2 != 0)
+    throw InputError(fmt::format("{}: PowerSpectrumGrid: must be even, got {}", where, n));
+  if (!box.periodic || box.size[1] != box.size[0] || box.size[2] != box.size[0])
+    throw InputError(fmt::format("{}: PowerSpectrumGrid: power spectra need a periodic cubic box",
+                                 where));
+  return n;
+}
+
 }  // namespace
 
 Box resolve_box(const params::ParamSet& params, const InitialConditions& ic) {
@@ -64,6 +77,7 @@ RunSetup make_run_setup(const params::ParamSet& params, const Box& box) {
                                                        std::numeric_limits<double>::min());
   s.min_dt = params.real("MinSizeTimestep");
   s.output_accelerations = params.flag("OutputAccelerations");
+  s.power_spectrum_grid = power_spectrum_grid(params, box);
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <numeric>
 
+#include "psph/analysis/spectra_output.hpp"
 #include "psph/app/state_check.hpp"
 #include "psph/core/error.hpp"
 #include "psph/hydro/energy_injection.hpp"
@@ -282,6 +283,7 @@ void Simulation::step() {
 
 // One collective write of every rank's particles, in ParticleIDs order (io/snapshot_writer.hpp).
 void Simulation::write_snapshot() {
+  const auto name = fmt::format("{}_{:03d}.hdf5", setup_.snapshot_base, snapshot_number_);
   timers_.time("snapshot", [&] {
     update_thermal_bookkeeping(p_, setup_.hydro);
     SnapshotInfo info;
@@ -296,12 +298,16 @@ void Simulation::write_snapshot() {
     info.parameters = setup_.params->used();
     info.evolved = evolved_variable(setup_.hydro.formulation);
     info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
-    const auto name = fmt::format("{}_{:03d}.hdf5", setup_.snapshot_base, snapshot_number_);
     domain_.collectively([&] {
       psph::write_snapshot(setup_.output_dir / name, p_, domain_.owned(), info, domain_.comm(),
                            static_cast<int>(setup_.params->integer("NumFilesPerSnapshot")));
     });
   });
+  if (setup_.power_spectrum_grid > 0)
+    timers_.time("spectra", [&] {
+      write_snapshot_spectra(setup_.output_dir / name, p_, setup_.box, setup_.hydro.kernel,
+                             setup_.power_spectrum_grid, time_, domain_);
+    });
   ++snapshot_number_;
   next_snapshot_time_ = next_output_time(setup_, snapshot_number_, time_);
 }

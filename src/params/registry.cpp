@@ -128,6 +128,11 @@ void append_output(std::vector<Spec>& t) {
                .presence = default_value("1"), .min = at_least(1.0),
                .doc = "Files per snapshot: > 1 splits each into <name>.0.hdf5 ... in ParticleIDs "
                       "order (GADGET multi-file layout; yt and pynbody load the .0 file)."});
+  t.push_back({.name = "PowerSpectrumGrid", .type = Type::integer, .unit = "",
+               .presence = default_value("0"), .min = at_least(0.0), .max = at_most(4096.0),
+               .doc = "N > 0 (even; periodic cubic box): with every snapshot, the velocity "
+                      "(volume- and mass-weighted) and density power spectra on an N^3 grid, "
+                      "written to OutputDir/spectra/ (docs/snapshot-format.md); 0: none."});
 }
 
 void append_restart(std::vector<Spec>& t) {

@@ -22,6 +22,7 @@ struct RunSetup {
   double time_between_snapshots;  // 0: snapshots only at TimeBegin and TimeMax
   double max_dt, min_dt;
   bool output_accelerations;
+  int power_spectrum_grid;  // PowerSpectrumGrid: N of the N^3 spectra grid, 0: no spectra
 };
 
 // The box from BoxSize (one value: a cube; three: x y z) or, when BoxSize is absent, from the IC

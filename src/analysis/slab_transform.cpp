@@ -1,0 +1,56 @@
+#include "psph/analysis/slab_transform.hpp"
+
+#include <algorithm>
+#include <new>
+
+namespace psph {
+
+SlabTransform::SlabTransform(int n, MPI_Comm comm)
+    : n_(n), comm_(comm), pad_(2 * (static_cast<std::size_t>(n) / 2 + 1)) {
+  fftw_mpi_init();  // idempotent
+  ptrdiff_t local_n0 = 0, local_0_start = 0;
+  const ptrdiff_t alloc = fftw_mpi_local_size_3d(n, n, n / 2 + 1, comm, &local_n0, &local_0_start);
+  first_ = static_cast<int>(local_0_start);
+  planes_ = static_cast<int>(local_n0);
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  const int mine[2] = {first_, planes_};
+  slabs_.resize(2 * static_cast<std::size_t>(ranks));
+  MPI_Allgather(mine, 2, MPI_INT, slabs_.data(), 2, MPI_INT, comm);
+  data_ = fftw_alloc_real(static_cast<std::size_t>(std::max<ptrdiff_t>(2 * alloc, 1)));
+  if (data_ == nullptr) throw std::bad_alloc();
+  plan_ = fftw_mpi_plan_dft_r2c_3d(n, n, n, data_, reinterpret_cast<fftw_complex*>(data_), comm,
+                                   FFTW_ESTIMATE);
+}
+
+SlabTransform::~SlabTransform() {
+  if (plan_ != nullptr) fftw_destroy_plan(plan_);
+  fftw_free(data_);
+}
+
+// The rank whose slab holds the plane.
+int SlabTransform::owner_of_plane(int plane) const {
+  for (std::size_t r = 0; 2 * r < slabs_.size(); ++r)
+    if (plane >= slabs_[2 * r] && plane < slabs_[2 * r] + slabs_[2 * r + 1])
+      return static_cast<int>(r);
+  return 0;  // unreachable: FFTW's slabs cover every plane
+}
+
+std::vector<double> SlabTransform::gather_slab(const GridPlanes& grid) const {
+  const std::size_t plane_size = static_cast<std::size_t>(n_) * n_ * grid_fields;
+  std::vector<double> slab(static_cast<std::size_t>(planes_) * plane_size, 0.0);
+  const std::vector<double> zeros(plane_size, 0.0);
+  for (int i = 0; i < n_; ++i) {
+    const std::vector<double>& mine = grid.planes[static_cast<std::size_t>(i)];
+    const double* send = mine.empty() ? zeros.data() : mine.data();
+    const bool own = i >= first_ && i < first_ + planes_;
+    double* recv = own ? slab.data() + static_cast<std::size_t>(i - first_) * plane_size : nullptr;
+    MPI_Reduce(send, recv, static_cast<int>(plane_size), MPI_DOUBLE, MPI_SUM, owner_of_plane(i),
+               comm_);
+  }
+  return slab;
+}
+
+void SlabTransform::forward() { fftw_execute(plan_); }
+
+}  // namespace psph
