@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -55,6 +56,12 @@ void write_run(const h5::Location& root, const RestartRun& r) {
   h5::write_attribute(at, "PeriodicBox", std::int32_t{r.box.periodic ? 1 : 0});
   write_int64(at, "StartParticleCount", static_cast<std::int64_t>(r.start.count));
   h5::write_attribute(at, "StartTotalMass", r.start.mass);
+  h5::write_attribute(at, "EnergyIn", r.energy_in);
+  if (r.driving.empty()) return;
+  std::vector<std::uint64_t> words((r.driving.size() + 7) / 8, 0);
+  std::memcpy(words.data(), r.driving.data(), r.driving.size());
+  h5::write_dataset(at, "DrivingState", words, 1);
+  write_int64(at, "DrivingStateBytes", static_cast<std::int64_t>(r.driving.size()));
 }
 
 void check_field_count(std::size_t visited) {
@@ -228,6 +235,13 @@ RestartRun read_run(const h5::Location& root) {
   r.box = read_box(at);
   r.start.count = read_in_range(at, "StartParticleCount", 0, big);
   r.start.mass = read_double(at, "StartTotalMass");
+  r.energy_in = read_double(at, "EnergyIn");
+  if (!h5::has_member(at, "DrivingState")) return r;
+  const std::vector<std::uint64_t> words = h5::read_unsigned(at, "DrivingState");
+  const auto bytes = static_cast<std::size_t>(
+      read_in_range(at, "DrivingStateBytes", 0, static_cast<std::int64_t>(8 * words.size())));
+  r.driving.resize(bytes);
+  std::memcpy(r.driving.data(), words.data(), bytes);
   return r;
 }
 

@@ -23,6 +23,8 @@ Simulation::Simulation(const RunSetup& setup, RestartSet set, Domain& domain)
   next_snapshot_time_ = r.next_snapshot_time;
   particle_updates_ = r.particle_updates;
   start_totals_ = r.start;
+  energy_in_ = r.energy_in;
+  if (driving_) driving_->restore(set.run.driving);
   stepper_.restore(Timeline(r.segment_begin, r.segment_end), r.now, std::move(set.steps));
   continued_ = true;
   last_restart_step_ = step_;
@@ -49,7 +51,7 @@ void Simulation::continue_log() {
   const auto file = setup_.output_dir / "conservation.txt";
   const std::vector<ConservationRow> rows = read_conservation_rows(file, step_);
   log_ = std::make_unique<ConservationLog>(file);
-  for (const ConservationRow& row : rows) log_->append(row.step, row.time, row.dt, row.totals);
+  for (const ConservationRow& row : rows) log_->append(row.step, row.time, row.dt, row.totals, row.exchange);
 }
 
 int Simulation::at_step_boundary(RestartSchedule& schedule) {
@@ -100,6 +102,8 @@ RestartRun Simulation::restart_run() const {
   r.now = stepper_.now();
   r.box = setup_.box;
   r.start = start_totals_;
+  r.energy_in = energy_in_;
+  if (driving_) r.driving = driving_->state();
   return r;
 }
 

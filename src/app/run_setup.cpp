@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "psph/app/driving_config_from_params.hpp"
 #include "psph/app/hydro_config_from_params.hpp"
 #include "psph/core/error.hpp"
 
@@ -67,6 +68,7 @@ RunSetup make_run_setup(const params::ParamSet& params, const Box& box) {
                   params.real("UnitVelocity_in_cm_per_s")};
   s.box = box;
   s.hydro = hydro_config_from_params(params);
+  s.driving = driving_config_from_params(params, box);
   s.output_dir = params.text("OutputDir");
   s.snapshot_base = params.text("SnapshotFileBase");
   s.time_begin = params.real("TimeBegin");

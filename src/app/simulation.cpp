@@ -43,7 +43,9 @@ Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t t
       stepper_(timestep_config_from_params(*setup.params, setup.max_dt, setup.min_dt), setup.hydro,
                setup.box, p_.size(), domain),
       hydro_(make_hydro_solver(setup.hydro)),
-      total_particles_(total) {}
+      total_particles_(total) {
+  if (setup.driving.on()) driving_.emplace(setup.driving, setup.box, setup.time_begin);
+}
 
 Simulation::Simulation(const RunSetup& setup, InitialConditions ic, Domain& domain)
     : Simulation(setup, std::move(ic.particles), ic.total_count, domain) {
@@ -167,6 +169,18 @@ void Simulation::force_phase(const std::vector<std::uint32_t>& owned) {
   timers_.time("force", [&] {
     domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned); });
   });
+  if (driving_)
+    timers_.time("driving", [&] {
+      driving_->advance_to(time_);
+      driving_->add_accelerations(p_, owned);
+    });
+}
+
+template <class Kicks>
+void Simulation::kicks(Kicks&& k) {
+  if (driving_) kick_work_.before(p_, domain_.owned());
+  k();
+  if (driving_) energy_in_ += domain_.sum(kick_work_.after(p_));
 }
 
 void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) {
@@ -238,7 +252,9 @@ void Simulation::compute_hydro(const std::vector<std::uint32_t>& active) {
 // kicked and woken particles then go to their ghosts.
 void Simulation::start_steps(const std::vector<std::uint32_t>& active) {
   timers_.time("timestep", [&] {
-    domain_.collectively([&] { stepper_.start_steps(p_, tree_, active, ghost_steps(active)); });
+    kicks([&] {
+      domain_.collectively([&] { stepper_.start_steps(p_, tree_, active, ghost_steps(active)); });
+    });
   });
   if (domain_.num_ranks() == 1) return;
   timers_.time("halo", [&] {
@@ -270,7 +286,7 @@ void Simulation::step() {
   rebalance_and_rebuild(step_ % reorder_interval == 0);
   const std::vector<std::uint32_t> active = stepper_.active(domain_.owned());
   compute_hydro(active);
-  timers_.time("kick", [&] { stepper_.finish_steps(p_, *hydro_, active); });
+  timers_.time("kick", [&] { kicks([&] { stepper_.finish_steps(p_, *hydro_, active); }); });
   ++step_;
   const long long active_count = domain_.sum(static_cast<long long>(active.size()));
   particle_updates_ += active_count;
@@ -318,7 +334,7 @@ void Simulation::log_step(double dt, double step_wall, long long active) {
       summed_over_ranks(conserved_totals(p_, setup_.hydro, domain_.owned()), domain_);
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
-  log_->append(step_, time_, dt, totals);
+  log_->append(step_, time_, dt, totals, {.in = energy_in_, .out = 0.0});
   if (step_ > 0)
     fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
                active, step_wall);

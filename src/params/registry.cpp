@@ -199,6 +199,34 @@ void append_domain(std::vector<Spec>& t) {
                       "halo rebuilt only once some particle has moved more than the skin."});
 }
 
+void append_turbulence_driving(std::vector<Spec>& t) {
+  t.push_back({.name = "TurbDriveAcceleration", .type = Type::real,
+               .unit = "internal length / time^2", .presence = default_value("0"),
+               .min = at_least(0.0),
+               .doc = "rms over the box of the stochastic driving acceleration (Ornstein-Uhlenbeck "
+                      "modes, docs/turbulence.md; periodic box); 0: no driving."});
+  t.push_back({.name = "TurbDriveKMin", .type = Type::real, .unit = "2 pi / L",
+               .presence = default_value("1"), .min = above(0.0),
+               .doc = "Smallest driven wavenumber, in units of 2 pi / L (inclusive)."});
+  t.push_back({.name = "TurbDriveKMax", .type = Type::real, .unit = "2 pi / L",
+               .presence = default_value("3"), .min = above(0.0), .max = at_most(32.0),
+               .doc = "Largest driven wavenumber, in units of 2 pi / L (inclusive); at least TurbDriveKMin."});
+  t.push_back({.name = "TurbDriveSolenoidalWeight", .type = Type::real, .unit = "",
+               .presence = default_value("1"), .min = at_least(0.0), .max = at_most(1.0),
+               .doc = "zeta of the projection zeta P_perp + (1 - zeta) P_par (Federrath et al. "
+                      "2010): 1 purely solenoidal, 0 purely compressive driving."});
+  t.push_back({.name = "TurbDriveCorrelationTime", .type = Type::real, .unit = "internal time",
+               .presence = default_value("1"), .min = above(0.0),
+               .doc = "Autocorrelation time T of the Ornstein-Uhlenbeck mode amplitudes."});
+  t.push_back({.name = "TurbDriveUpdateTime", .type = Type::real, .unit = "internal time",
+               .presence = optional("TurbDriveCorrelationTime / 20"), .min = above(0.0),
+               .doc = "The driving field is updated (exact OU step) every this much time from "
+                      "TimeBegin and constant in between."});
+  t.push_back({.name = "TurbDriveSeed", .type = Type::integer, .unit = "",
+               .presence = default_value("42"), .min = at_least(0.0),
+               .doc = "Seed of GSL's MT19937 generator for the driving (the same on every rank)."});
+}
+
 std::vector<Spec> build_registry() {
   std::vector<Spec> table;
   append_run_control(table);
@@ -209,6 +237,7 @@ std::vector<Spec> build_registry() {
   append_restart(table);
   append_timesteps(table);
   append_injection(table);
+  append_turbulence_driving(table);
   append_domain(table);
   return table;
 }

@@ -4,7 +4,8 @@
 //               TotalMass, PhysicsKeys, PhysicsKeysChecksum (attributes)
 //   /Run        Time, Step, SnapshotNumber, NextSnapshotTime, ParticleUpdates, SegmentBegin,
 //               SegmentEnd, TimelineTick, BoxSize, PeriodicBox, StartParticleCount,
-//               StartTotalMass (attributes)
+//               StartTotalMass, EnergyIn (attributes); DrivingState (uint64 words of the
+//               turbulence driving's state, DrivingStateBytes long; only with driving)
 //   /Particles  one rank-1 dataset per name of Particles::field_names ("id", "pos.x", ...): the
 //               particles the rank owns, in their array order (float64; id uint64)
 //   /Steps      TimeBin, StepBegin, StepEnd of the same particles (uint64)
@@ -21,6 +22,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "psph/app/particle_totals.hpp"
 #include "psph/core/box.hpp"
@@ -34,7 +36,7 @@ namespace psph {
 
 // Bumped whenever the layout or the meaning of any saved value changes; a set of another
 // version is refused.
-inline constexpr int restart_format_version = 2;  // 2: ghosts and domain state
+inline constexpr int restart_format_version = 3;  // 2: ghosts and domain state; 3: driving
 
 struct RestartHeader {
   int format_version = restart_format_version;
@@ -59,6 +61,8 @@ struct RestartRun {
   Tick now = 0;                                   // its current tick
   Box box;
   ParticleTotals start;  // at the start of the run, what check_particle_totals compares with
+  double energy_in = 0.0;           // the driving work so far (conservation E_in)
+  std::vector<std::byte> driving;   // TurbulenceDriving::state(); empty without driving
 };
 
 // Writes header, run, the particles [begin, end) of p and steps, the ghosts

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "psph/app/conservation_log.hpp"
 #include "psph/hydro/conserved_totals.hpp"
 
 namespace psph {
@@ -14,6 +15,7 @@ struct ConservationRow {
   long step;
   double time, dt;
   ConservedTotals totals;
+  EnergyExchange exchange;
 };
 
 // The rows of file with step <= last_step, in file order; none if the file does not exist.

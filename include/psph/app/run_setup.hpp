@@ -8,6 +8,7 @@
 #include "psph/hydro/hydro_config.hpp"
 #include "psph/io/initial_conditions.hpp"
 #include "psph/params/param_set.hpp"
+#include "psph/turbulence/driving_config.hpp"
 
 namespace psph {
 
@@ -16,6 +17,7 @@ struct RunSetup {
   Units units;
   Box box;
   HydroConfig hydro;
+  DrivingConfig driving;  // TurbDrive*
   std::filesystem::path output_dir;
   std::string snapshot_base;   // SnapshotFileBase
   double time_begin, time_max;

@@ -20,6 +20,8 @@
 #include "psph/hydro/hydro_solver.hpp"
 #include "psph/timestep/hierarchical_stepper.hpp"
 #include "psph/tree/octree.hpp"
+#include "psph/turbulence/driving_work.hpp"
+#include "psph/turbulence/turbulence_driving.hpp"
 
 namespace psph {
 
@@ -51,6 +53,8 @@ class Simulation {
   void density_phase(const std::vector<std::uint32_t>& owned, bool sub_step);
   double density_within_halo(const std::vector<std::uint32_t>& owned);
   void force_phase(const std::vector<std::uint32_t>& owned);
+  template <class Kicks>
+  void kicks(Kicks&& k);  // k(), the driving's work in its kicks added to energy_in_ (collective)
   void begin_segment();
   void step();
   void compute_hydro(const std::vector<std::uint32_t>& active);
@@ -89,6 +93,9 @@ class Simulation {
   std::size_t total_particles_ = 0;
   ParticleTotals start_totals_;  // count and mass after prepare(), kept across restarts
   bool continued_ = false;       // built from a restart set
+  std::optional<TurbulenceDriving> driving_;  // TurbDriveAcceleration > 0
+  DrivingWork kick_work_;
+  double energy_in_ = 0.0;       // driving work of the run, all ranks (conservation E_in)
   long last_restart_step_ = -1;  // step of the last restart set written or read
 };
 

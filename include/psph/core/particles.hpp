@@ -39,6 +39,7 @@ struct Particles {
   Vec3Field acc;
   std::vector<double> dthermal_dt;  // dA/dt or du/dt, whichever the formulation evolves
   std::vector<double> vsig_max;     // largest signal velocity with any neighbour
+  Vec3Field drive_acc;              // the turbulence driving's share of acc (zero without it)
 
   // --- leapfrog predictions at the current drift time (read by the density and force loops) ---
   Vec3Field vel_pred;                // predicted velocity
@@ -49,7 +50,7 @@ struct Particles {
   template <class F>
   void for_each_field(F&& f) {
     f(id);
-    for (auto* v : {&pos, &vel, &acc, &vel_pred})
+    for (auto* v : {&pos, &vel, &acc, &vel_pred, &drive_acc})
       for (auto& c : *v) f(c);
     for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
                     &ytilde, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
@@ -63,10 +64,11 @@ struct Particles {
   }
   // The name of each array for_each_field() visits, in its order; vector fields per component.
   // A new field needs its name here too (restart files; test_restart_file checks the list).
-  static constexpr std::array<const char*, 31> field_names{
+  static constexpr std::array<const char*, 34> field_names{
       "id",
       "pos.x", "pos.y", "pos.z", "vel.x", "vel.y", "vel.z",
       "acc.x", "acc.y", "acc.z", "vel_pred.x", "vel_pred.y", "vel_pred.z",
+      "drive_acc.x", "drive_acc.y", "drive_acc.z",
       "mass", "entropy", "internal_energy", "h", "density", "num_ngb", "weight", "y", "ytilde",
       "gradh", "pressure", "sound_speed", "div_v", "curl_v", "alpha", "dthermal_dt", "vsig_max",
       "thermal_pred"};
