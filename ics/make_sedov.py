@@ -32,14 +32,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+from cube_layout import add_layout_arguments, glass_options, layout_positions  # noqa: E402
 from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import cubic_lattice, lattice_spacing, support_radius, wrap_into_box  # noqa: E402
-from make_glass import fill_with_glass  # noqa: E402
+from lattice import lattice_spacing, support_radius  # noqa: E402
 from psph_tools.units import GADGET_UNITS as UNITS  # noqa: E402
 from psph_tools.units import PROTON_MASS_G, YEAR_S, specific_energy_from_temperature  # noqa: E402
 
 SIZES = {"ci": 32, "small": 64, "paper": 128}
-GLASS_BLOCK = 32  # cells per side of the glass block tiled into the box
 PAPER = {"box_kpc": 6.0, "n_h_cm3": 0.5, "temperature_k": 10.0, "energy_erg": 6.78e53,
          "n_hot": 64, "gamma": 5.0 / 3.0}
 
@@ -54,22 +53,6 @@ def nearest_to_centre(pos, centre, count, spacing):
     r2 = np.round(np.einsum("ij,ij->i", offset, offset), 9)
     chebyshev = np.round(np.max(np.abs(offset), axis=1), 9)
     return np.lexsort((chebyshev, r2))[:count]
-
-
-def glass_positions(n, box_kpc, glass_options=None):
-    """n^3 glass positions in the box: the cached unit-cube glass of GLASS_BLOCK^3 points (n^3
-    if n is not a multiple of GLASS_BLOCK) scaled to the box and tiled; glass_options are
-    make_glass.glass's cache, psph and ranks."""
-    block = GLASS_BLOCK if n % GLASS_BLOCK == 0 else n
-    return fill_with_glass(0.0, box_kpc, n**3 / box_kpc**3, block**3, glass_options)
-
-
-def layout_positions(layout, n, box_kpc, glass_options=None):
-    """n^3 positions in the periodic box [0, box_kpc)^3: the cell-centred lattice or a glass."""
-    box = np.full(3, box_kpc)
-    if layout == "glass":
-        return wrap_into_box(glass_positions(n, box_kpc, glass_options), box)
-    return wrap_into_box(cubic_lattice(n, (0.0, 0.0, 0.0), box), box)
 
 
 def sedov_particles(n, box_kpc=6.0, n_h_cm3=0.5, temperature_k=10.0, energy_erg=6.78e53,
@@ -107,10 +90,7 @@ def parse_args(argv):
     p.add_argument("--n-hot", type=int, default=PAPER["n_hot"], help="particles sharing the energy")
     p.add_argument("--gamma", type=float, default=PAPER["gamma"], help="adiabatic index")
     p.add_argument("--num-ngb", type=float, default=32.0, help="neighbour number for the h guess")
-    p.add_argument("--layout", choices=("lattice", "glass"), default="lattice",
-                   help="cubic lattice, or the psph-made glass (cached; ics/make_glass.py)")
-    p.add_argument("--glass-cache", type=Path, help="glass cache directory (make_glass.py --cache)")
-    p.add_argument("--psph", type=Path, help="psph executable that settles a missing glass")
+    add_layout_arguments(p)
     return p.parse_args(argv)
 
 
@@ -118,9 +98,8 @@ def main(argv=None):
     """Generate the Sedov IC file and print N and the energies."""
     args = parse_args(argv)
     n = SIZES[args.size] if args.n is None else args.n
-    glass_options = {"cache": args.glass_cache, "psph": args.psph}
     ic = sedov_particles(n, args.box, args.n_h, args.temperature, args.energy, args.n_hot,
-                         args.gamma, args.num_ngb, args.layout, glass_options)
+                         args.gamma, args.num_ngb, args.layout, glass_options(args))
     count = write_ic(args.output, ic["pos"], ic["vel"], ic["mass"], ic["u"], ic["box"], ic["h"])
     t20 = 20.0e6 * YEAR_S / UNITS.time_s
     print(f"N = {count} ({n}^3), {args.layout}, m = {ic['mass'][0]:.6e}, rho0 = {ic['rho0']:.6e}, "

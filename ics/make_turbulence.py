@@ -17,23 +17,17 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+from cube_layout import add_layout_arguments, glass_options, layout_positions  # noqa: E402
 from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import cubic_lattice, support_radius, wrap_into_box  # noqa: E402
-from make_glass import fill_with_glass  # noqa: E402
+from lattice import support_radius  # noqa: E402
 
 SIZES = {"ci": 16, "small": 64, "paper": 128}
-GLASS_BLOCK = 32
 
 
 def turbulence_particles(n, sound_speed=1.0, gamma=5.0 / 3.0, num_ngb=32.0, layout="lattice",
                          glass_options=None):
     """Positions, velocities (zero), masses, u and h of n^3 particles in the unit box."""
-    box = np.ones(3)
-    if layout == "glass":
-        block = GLASS_BLOCK if n % GLASS_BLOCK == 0 else n
-        pos = wrap_into_box(fill_with_glass(0.0, 1.0, float(n**3), block**3, glass_options), box)
-    else:
-        pos = wrap_into_box(cubic_lattice(n, (0.0, 0.0, 0.0), box), box)
+    pos = layout_positions(layout, n, 1.0, glass_options)
     count = pos.shape[0]
     u = sound_speed**2 / (gamma * (gamma - 1.0))
     return {"pos": pos, "vel": np.zeros_like(pos), "mass": np.full(count, 1.0 / count),
@@ -47,14 +41,11 @@ def parse_args(argv):
     p.add_argument("output", help="IC file to write (HDF5)")
     p.add_argument("--size", choices=SIZES, default="small", help="preset n (ci 16, small 64, paper 128)")
     p.add_argument("--n", type=int, help="particles per side (overrides --size)")
-    p.add_argument("--layout", choices=("lattice", "glass"), default="lattice",
-                   help="cubic lattice, or the psph-made glass (cached; ics/make_glass.py)")
     p.add_argument("--sound-speed", type=float, default=1.0, help="initial sound speed")
     p.add_argument("--gamma", type=float, default=5.0 / 3.0,
                    help="adiabatic index that u is computed for (an isothermal run ignores u)")
     p.add_argument("--num-ngb", type=float, default=32.0, help="neighbour number for the h guess")
-    p.add_argument("--glass-cache", type=Path, help="glass cache directory (make_glass.py --cache)")
-    p.add_argument("--psph", type=Path, help="psph executable that settles a missing glass")
+    add_layout_arguments(p)
     return p.parse_args(argv)
 
 
@@ -63,7 +54,7 @@ def main(argv=None):
     args = parse_args(argv)
     n = SIZES[args.size] if args.n is None else args.n
     ic = turbulence_particles(n, args.sound_speed, args.gamma, args.num_ngb, args.layout,
-                              {"cache": args.glass_cache, "psph": args.psph})
+                              glass_options(args))
     count = write_ic(args.output, ic["pos"], ic["vel"], ic["mass"], ic["u"], 1.0, ic["h"])
     print(f"N = {count} ({n}^3), {args.layout}, m = {ic['mass'][0]:.6e}, u = {ic['u'][0]:.6e}")
     return 0

@@ -83,7 +83,7 @@ def test_metrics_are_json_with_nan_as_null_and_index_lists_tests(tmp_path):
     assert json_safe({"k": (np.int64(3), float("inf"))}) == {"k": [3, None]}
 
 
-@pytest.mark.parametrize("name", ["sod", "sedov", "kh", "kh-fig5", "kh-fig6", "blob"])
+@pytest.mark.parametrize("name", ["sod", "sedov", "kh", "kh-fig5", "kh-fig6", "blob", "turbulence"])
 def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
     # TimeMax = TimeBegin: psph reads IC and parameters, computes the first forces and writes
     # snapshot 000, which is enough for the analysis of the problems that need no t > 0.
@@ -186,9 +186,10 @@ def ci_pages(sod_suite):
     out, _ = sod_suite
     env = dict(os.environ, PSPH_BINARY=str(psph_binary()))
     procs = {}
-    for name, formulation in (("sedov", "density-entropy"), ("kh", "pressure-entropy")):
+    for name, formulations in (("sedov", ["density-entropy"]), ("kh", ["pressure-entropy"]),
+                               ("turbulence", ["pressure-entropy", "density-entropy"])):
         procs[name] = subprocess.run([str(ROOT / "scripts" / "suite"), name, "--size", "ci",
-                                      "--formulation", formulation, "--out", str(out)],
+                                      "--formulation", *formulations, "--out", str(out)],
                                      capture_output=True, text=True, env=env, timeout=900)
     return out, procs
 
@@ -198,7 +199,7 @@ def test_suite_ci_sizes_of_sod_sedov_and_kh_share_one_index_page(ci_pages):
     for name, proc in procs.items():
         assert proc.returncode == 0, f"{name}: {proc.stderr}"
     page = (out / "index.html").read_text()
-    for name in ("sod", "sedov", "kh"):
+    for name in ("sod", "sedov", "kh", "turbulence"):
         m = json.loads((out / name / "metrics.json").read_text())
         assert m["runs"] and all(s["ok"] for s in m["status"].values()), name
         assert all(f"{name}/{figure}" in page for figure in m["figures"]), name
@@ -211,3 +212,12 @@ def test_suite_ci_sizes_of_sod_sedov_and_kh_share_one_index_page(ci_pages):
     # the seed (a lost or blown-up mode leaves that range; growth is measured at size small).
     assert kh["end_time_tau"] == pytest.approx(1.5, abs=0.01)
     assert all(1.0 / 3.0 < a < 3.0 for a in kh["mode_amplitude"])
+    turb = json.loads((out / "turbulence" / "metrics.json").read_text())["runs"]
+    pe, de = turb["pressure-entropy"], turb["density-entropy"]
+    # The driving stirs the ci box from rest to Mach ~0.2 by t = 1.5 (measured 0.19 with
+    # TurbDriveAcceleration 0.25) and does work on it.
+    assert 0.1 < pe["mach"][-1] < 0.4 and pe["injection_rate"] > 0.0
+    # With uniform A and equal masses the two formulations have the same x (up to a constant)
+    # and the same EOM (docs/turbulence.md); gamma = 1.01 heating perturbs A by ~1e-6 relative,
+    # so their Mach numbers differ far less than 1e-3 (measured 1e-8).
+    assert pe["mach"][-1] == pytest.approx(de["mach"][-1], rel=1e-3)

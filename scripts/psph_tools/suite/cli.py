@@ -1,7 +1,7 @@
 """scripts/suite: generate ICs, run psph with mpirun on all cores, post-process into PNGs and a
 metrics.json per test, and write DIR/index.html.
 
-    scripts/suite {sod,sedov,kh,kh-fig5,kh-fig6,blob,all} [--size ci|small|paper]
+    scripts/suite {sod,sedov,kh,kh-fig5,kh-fig6,blob,turbulence,all} [--size ci|small|paper]
                   [--formulation F ...] [--out DIR] [--ranks N] [--psph PATH] [--resume]
 
 Each test gets DIR/<test>/ with its figures and metrics.json, and DIR/<test>/runs/<run>/ with
@@ -25,10 +25,11 @@ from psph_tools.suite.report import write_index, write_metrics
 from psph_tools.suite.runner import run
 from psph_tools.suite.sedov import Sedov
 from psph_tools.suite.sod import Sod
+from psph_tools.suite.turbulence import Turbulence
 
 PROBLEMS = {"sod": Sod, "sedov": Sedov, "kh": lambda: KelvinHelmholtz("wengen"),
             "kh-fig5": lambda: KelvinHelmholtz("fig5"), "kh-fig6": lambda: KelvinHelmholtz("fig6"),
-            "blob": Blob}
+            "blob": Blob, "turbulence": Turbulence}
 
 
 def parse_args(argv):
