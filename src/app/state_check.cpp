@@ -17,9 +17,9 @@ using Scalar = std::vector<double> Particles::*;
 using Vector = Vec3Field Particles::*;
 
 // Particles::for_each_field() visits the fields without naming them: these are their names.
-constexpr std::array<std::pair<Vector, const char*>, 4> vector_names{{
+constexpr std::array<std::pair<Vector, const char*>, 5> vector_names{{
     {&Particles::pos, "pos"}, {&Particles::vel, "vel"}, {&Particles::acc, "acc"},
-    {&Particles::vel_pred, "vel_pred"}}};
+    {&Particles::vel_pred, "vel_pred"}, {&Particles::drive_acc, "drive_acc"}}};
 constexpr std::array<std::pair<Scalar, const char*>, 18> scalar_names{{
     {&Particles::mass, "mass"}, {&Particles::entropy, "entropy"},
     {&Particles::internal_energy, "internal_energy"}, {&Particles::h, "h"},

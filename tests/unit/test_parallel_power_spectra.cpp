@@ -4,6 +4,7 @@
 //    at a node is A S(k) sin(k.x), S(k) = sum_r W(r) cos(k.r) / sum_r W(r) over the lattice
 //    offsets r (the sine part cancels by symmetry), so all the power is in the shell of |k|, with
 //    E_V = A^2 S^2 / 4 exactly: checked to roundoff.
+//  - The same for a field of ~500 modes with a k^(-5/3) spectrum and random phases.
 //  - Parseval on a disordered set (random positions, masses, h, velocities): the shell sums equal
 //    the node means of v^2 / 2, rho v^2 / 2 and rho^2 of a brute-force deposition (every node
 //    against every particle by minimum image), to roundoff.
@@ -144,6 +145,42 @@ TEST(PowerSpectra, SineModesOnALatticeLandInTheirShellsWithTheInterpolantsAmplit
   EXPECT_LT(s.k[2], 2.5 * 2 * pi);
   EXPECT_NEAR(s.mean_h, h, 1e-15);
   EXPECT_NEAR(norm3(m), 2.236, 1e-3);
+}
+
+// A Kolmogorov-like random field on the lattice of sine_lattice: every wavevector n of the half
+// space with 1 <= |n| <= 6 (all components below the Nyquist 8 of n = 16) carries
+// A_n sin(2 pi n.x + phi_n), A_n = |n|^(-11/6) (so E ~ k^2 A^2 ~ k^(-5/3)), random phases. The
+// modes are orthogonal on the grid, so each shell holds exactly sum A_n^2 S(n)^2 / 4 over its
+// modes, S the lattice kernel transform: the interpolation error of kernel and grid is S^2.
+TEST(PowerSpectra, PowerLawFieldOnALatticeHasThePredictedSpectrumInEveryShell) {
+  const int n = 16;
+  const double h = 2.5 / n, d = 1.0 / n;
+  Particles all = sine_lattice(n, h, 0.0, {1, 0, 0}, 0.0, {1, 0, 0});
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 2.0 * pi);
+  std::vector<double> expect(static_cast<std::size_t>(std::lround(std::sqrt(3.0) * n / 2)) + 1, 0.0);
+  for (int a = 0; a <= 6; ++a)
+    for (int b = -6; b <= 6; ++b)
+      for (int c = -6; c <= 6; ++c) {
+        const std::array<int, 3> m{a, b, c};
+        const double k = norm3(m);
+        const bool half = a > 0 || (a == 0 && (b > 0 || (b == 0 && c > 0)));
+        if (!half || k > 6.0) continue;
+        const double amp = std::pow(k, -11.0 / 6.0), phi = u(rng);
+        for (std::size_t j = 0; j < all.size(); ++j)
+          all.vel[0][j] += amp * std::sin(2 * pi * (a * all.pos[0][j] + b * all.pos[1][j] +
+                                                    c * all.pos[2][j]) + phi);
+        const LatticeSums ls = lattice_sums(d, h, m);
+        expect[static_cast<std::size_t>(std::lround(k))] += amp * amp * std::pow(ls.w_cos / ls.w, 2) / 4;
+      }
+  const Particles p = my_slice(all);
+  const Domain domain(MPI_COMM_WORLD);
+  const PowerSpectra s =
+      power_spectra(p, p.size(), unit_box(), KernelType::cubic_spline, n, MPI_COMM_WORLD, domain);
+  const double total = std::accumulate(expect.begin(), expect.end(), 0.0);
+  // Roundoff of sums over ~500 modes, 4096 nodes and ~100 neighbours: 1e-13 of the total.
+  for (std::size_t b = 0; b < expect.size(); ++b)
+    EXPECT_NEAR(s.velocity_volume[b], expect[b], 1e-13 * total) << "shell " << b;
 }
 
 TEST(PowerSpectra, ShellSumsEqualTheNodeMeansOfABruteForceDeposition) {
