@@ -20,23 +20,15 @@
 #include "psph/core/constants.hpp"
 #include "psph/domain/domain.hpp"
 #include "psph/kernels/kernel.hpp"
+#include "test_world_ranks.hpp"
 
 using namespace psph;
+using psph::test::world_rank;
+using psph::test::world_size;
 
 namespace {
 
 constexpr double pi = constants::pi;
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 Box unit_box() { return Box{{1.0, 1.0, 1.0}, true}; }
 

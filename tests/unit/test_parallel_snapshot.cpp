@@ -25,6 +25,7 @@
 #include "psph/io/snapshot_files.hpp"
 #include "psph/io/snapshot_writer.hpp"
 #include "test_snapshot_fixtures.hpp"
+#include "test_world_ranks.hpp"
 
 namespace fs = std::filesystem;
 using namespace psph;
@@ -32,16 +33,6 @@ using namespace psph::test;
 
 namespace {
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 // A fresh directory that every rank sees (named by rank 0).
 class ParallelIo : public ::testing::Test {
