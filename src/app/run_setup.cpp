@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "psph/app/driving_config_from_params.hpp"
 #include "psph/app/hydro_config_from_params.hpp"
 #include "psph/core/error.hpp"
 
@@ -21,6 +22,19 @@ std::array<double, 3> particle_extent(const Particles& p) {
     extent[a] = *hi - *lo;
   }
   return extent;
+}
+
+// PowerSpectrumGrid: even (the r2c layout's Nyquist plane), and only on a periodic cube.
+int power_spectrum_grid(const params::ParamSet& params, const Box& box) {
+  const auto n = static_cast<int>(params.integer("PowerSpectrumGrid"));
+  if (n == 0) return 0;
+  const std::string where = params.key_location("PowerSpectrumGrid");
+  if (n % 2 != 0)
+    throw InputError(fmt::format("{}: PowerSpectrumGrid: must be even, got {}", where, n));
+  if (!box.periodic || box.size[1] != box.size[0] || box.size[2] != box.size[0])
+    throw InputError(fmt::format("{}: PowerSpectrumGrid: power spectra need a periodic cubic box",
+                                 where));
+  return n;
 }
 
 }  // namespace
@@ -54,6 +68,7 @@ RunSetup make_run_setup(const params::ParamSet& params, const Box& box) {
                   params.real("UnitVelocity_in_cm_per_s")};
   s.box = box;
   s.hydro = hydro_config_from_params(params);
+  s.driving = driving_config_from_params(params, box);
   s.output_dir = params.text("OutputDir");
   s.snapshot_base = params.text("SnapshotFileBase");
   s.time_begin = params.real("TimeBegin");
@@ -64,6 +79,7 @@ RunSetup make_run_setup(const params::ParamSet& params, const Box& box) {
                                                        std::numeric_limits<double>::min());
   s.min_dt = params.real("MinSizeTimestep");
   s.output_accelerations = params.flag("OutputAccelerations");
+  s.power_spectrum_grid = power_spectrum_grid(params, box);
   return s;
 }
 

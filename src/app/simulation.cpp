@@ -8,6 +8,7 @@
 #include <memory>
 #include <numeric>
 
+#include "psph/analysis/spectra_output.hpp"
 #include "psph/app/state_check.hpp"
 #include "psph/core/error.hpp"
 #include "psph/hydro/energy_injection.hpp"
@@ -42,7 +43,9 @@ Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t t
       stepper_(timestep_config_from_params(*setup.params, setup.max_dt, setup.min_dt), setup.hydro,
                setup.box, p_.size(), domain),
       hydro_(make_hydro_solver(setup.hydro)),
-      total_particles_(total) {}
+      total_particles_(total) {
+  if (setup.driving.on()) driving_.emplace(setup.driving, setup.box, setup.time_begin);
+}
 
 Simulation::Simulation(const RunSetup& setup, InitialConditions ic, Domain& domain)
     : Simulation(setup, std::move(ic.particles), ic.total_count, domain) {
@@ -166,6 +169,18 @@ void Simulation::force_phase(const std::vector<std::uint32_t>& owned) {
   timers_.time("force", [&] {
     domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned); });
   });
+  if (driving_)
+    timers_.time("driving", [&] {
+      driving_->advance_to(time_);
+      driving_->add_accelerations(p_, owned);
+    });
+}
+
+template <class Kicks>
+void Simulation::kicks(Kicks&& k) {
+  if (driving_) kick_work_.before(p_, domain_.owned());
+  k();
+  if (driving_) energy_in_ += domain_.sum(kick_work_.after(p_));
 }
 
 void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) {
@@ -237,7 +252,9 @@ void Simulation::compute_hydro(const std::vector<std::uint32_t>& active) {
 // kicked and woken particles then go to their ghosts.
 void Simulation::start_steps(const std::vector<std::uint32_t>& active) {
   timers_.time("timestep", [&] {
-    domain_.collectively([&] { stepper_.start_steps(p_, tree_, active, ghost_steps(active)); });
+    kicks([&] {
+      domain_.collectively([&] { stepper_.start_steps(p_, tree_, active, ghost_steps(active)); });
+    });
   });
   if (domain_.num_ranks() == 1) return;
   timers_.time("halo", [&] {
@@ -269,7 +286,7 @@ void Simulation::step() {
   rebalance_and_rebuild(step_ % reorder_interval == 0);
   const std::vector<std::uint32_t> active = stepper_.active(domain_.owned());
   compute_hydro(active);
-  timers_.time("kick", [&] { stepper_.finish_steps(p_, *hydro_, active); });
+  timers_.time("kick", [&] { kicks([&] { stepper_.finish_steps(p_, *hydro_, active); }); });
   ++step_;
   const long long active_count = domain_.sum(static_cast<long long>(active.size()));
   particle_updates_ += active_count;
@@ -282,6 +299,7 @@ void Simulation::step() {
 
 // One collective write of every rank's particles, in ParticleIDs order (io/snapshot_writer.hpp).
 void Simulation::write_snapshot() {
+  const auto name = fmt::format("{}_{:03d}.hdf5", setup_.snapshot_base, snapshot_number_);
   timers_.time("snapshot", [&] {
     update_thermal_bookkeeping(p_, setup_.hydro);
     SnapshotInfo info;
@@ -296,12 +314,16 @@ void Simulation::write_snapshot() {
     info.parameters = setup_.params->used();
     info.evolved = evolved_variable(setup_.hydro.formulation);
     info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
-    const auto name = fmt::format("{}_{:03d}.hdf5", setup_.snapshot_base, snapshot_number_);
     domain_.collectively([&] {
       psph::write_snapshot(setup_.output_dir / name, p_, domain_.owned(), info, domain_.comm(),
                            static_cast<int>(setup_.params->integer("NumFilesPerSnapshot")));
     });
   });
+  if (setup_.power_spectrum_grid > 0)
+    timers_.time("spectra", [&] {
+      write_snapshot_spectra(setup_.output_dir / name, p_, setup_.box, setup_.hydro.kernel,
+                             setup_.power_spectrum_grid, time_, domain_);
+    });
   ++snapshot_number_;
   next_snapshot_time_ = next_output_time(setup_, snapshot_number_, time_);
 }
@@ -312,7 +334,7 @@ void Simulation::log_step(double dt, double step_wall, long long active) {
       summed_over_ranks(conserved_totals(p_, setup_.hydro, domain_.owned()), domain_);
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
-  log_->append(step_, time_, dt, totals);
+  log_->append(step_, time_, dt, totals, {.in = energy_in_, .out = 0.0});
   if (step_ > 0)
     fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
                active, step_wall);

@@ -25,6 +25,7 @@
 #include "psph/io/snapshot_files.hpp"
 #include "psph/io/snapshot_writer.hpp"
 #include "test_snapshot_fixtures.hpp"
+#include "test_world_ranks.hpp"
 
 namespace fs = std::filesystem;
 using namespace psph;
@@ -32,22 +33,11 @@ using namespace psph::test;
 
 namespace {
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
 // Collective: rank 0's process ID, which names a write's temporary files (snapshot_files.hpp).
 std::uint64_t root_pid() {
   auto pid = static_cast<std::uint64_t>(getpid());
   MPI_Bcast(&pid, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
   return pid;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
 }
 
 // A fresh directory that every rank sees (named by rank 0).

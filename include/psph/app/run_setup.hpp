@@ -8,6 +8,7 @@
 #include "psph/hydro/hydro_config.hpp"
 #include "psph/io/initial_conditions.hpp"
 #include "psph/params/param_set.hpp"
+#include "psph/turbulence/driving_config.hpp"
 
 namespace psph {
 
@@ -16,12 +17,14 @@ struct RunSetup {
   Units units;
   Box box;
   HydroConfig hydro;
+  DrivingConfig driving;  // TurbDrive*
   std::filesystem::path output_dir;
   std::string snapshot_base;   // SnapshotFileBase
   double time_begin, time_max;
   double time_between_snapshots;  // 0: snapshots only at TimeBegin and TimeMax
   double max_dt, min_dt;
   bool output_accelerations;
+  int power_spectrum_grid;  // PowerSpectrumGrid: N of the N^3 spectra grid, 0: no spectra
 };
 
 // The box from BoxSize (one value: a cube; three: x y z) or, when BoxSize is absent, from the IC
