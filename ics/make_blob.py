@@ -27,15 +27,14 @@ Internal units: kpc, 1e10 Msun, km/s. IDs: the cloud first (1..N_cloud).
 """
 
 import argparse
-import sys
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import cubic_lattice, fill_region, inside_sphere, support_radius  # noqa: E402
+if not __package__:  # run as a command: ics/command_path.py
+    import command_path  # noqa: F401
+from ics.gadget_hdf5 import write_ic  # noqa: E402
+from ics.lattice import cubic_lattice, fill_region, inside_sphere, support_radius  # noqa: E402
 from psph_tools.blob import blob_kh_time  # noqa: E402
 from psph_tools.units import GADGET_UNITS, specific_energy_from_temperature  # noqa: E402
 

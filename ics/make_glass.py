@@ -40,12 +40,14 @@ import h5py
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import wrap_into_box  # noqa: E402
+if not __package__:  # run as a command: ics/command_path.py
+    import command_path  # noqa: F401
+from ics.gadget_hdf5 import write_ic  # noqa: E402
+from ics.lattice import wrap_into_box  # noqa: E402
+from ics.tiling import tile_region  # noqa: E402
 from psph_tools.snapshot import load_snapshot  # noqa: E402
-from psph_tools.suite.runner import mpirun_command, write_param_file  # noqa: E402
-from tiling import tile_region  # noqa: E402
+from psph_tools.mpirun import mpirun_command  # noqa: E402
+from psph_tools.param_file import write_param_file  # noqa: E402
 
 GAMMA = 5.0 / 3.0
 SOUND_SPEED = 1.0

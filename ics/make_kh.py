@@ -46,16 +46,15 @@ Internal units: kpc, 1e10 Msun, km/s. Particle IDs: the dense phase first (1..N_
 """
 
 import argparse
-import sys
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import fill_region, phase_mass, support_radius, wrap_into_box  # noqa: E402
-from make_glass import fill_with_glass  # noqa: E402
+if not __package__:  # run as a command: ics/command_path.py
+    import command_path  # noqa: F401
+from ics.gadget_hdf5 import write_ic  # noqa: E402
+from ics.lattice import fill_region, phase_mass, support_radius, wrap_into_box  # noqa: E402
+from ics.make_glass import fill_with_glass  # noqa: E402
 from psph_tools.kh import kh_timescale  # noqa: E402
 
 BOX = (256.0, 256.0, 16.0)

@@ -26,15 +26,15 @@ includes the hot particles) and does not add exactly E.
 """
 
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import cubic_lattice, lattice_spacing, support_radius, wrap_into_box  # noqa: E402
-from make_glass import fill_with_glass  # noqa: E402
+if not __package__:  # run as a command: ics/command_path.py
+    import command_path  # noqa: F401
+from ics.gadget_hdf5 import write_ic  # noqa: E402
+from ics.lattice import cubic_lattice, lattice_spacing, support_radius, wrap_into_box  # noqa: E402
+from ics.make_glass import fill_with_glass  # noqa: E402
 from psph_tools.units import GADGET_UNITS as UNITS  # noqa: E402
 from psph_tools.units import PROTON_MASS_G, YEAR_S, specific_energy_from_temperature  # noqa: E402
 

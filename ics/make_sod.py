@@ -28,14 +28,13 @@ the same factor: the kernel volumes m / rho_kernel of the particles add up to mo
 """
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import bcc_lattice, support_radius, wrap_into_box  # noqa: E402
+if not __package__:  # run as a command: ics/command_path.py
+    import command_path  # noqa: F401
+from ics.gadget_hdf5 import write_ic  # noqa: E402
+from ics.lattice import bcc_lattice, support_radius, wrap_into_box  # noqa: E402
 from psph_tools.lattice_kernel_sums import bcc_kernel_density_ratio  # noqa: E402
 
 BOX = (2.0, 0.5, 0.5)

@@ -10,7 +10,7 @@ keep every periodic neighbour distance of the block (scaled), across the block s
 
 import numpy as np
 
-from lattice import stretch, tile
+from ics.lattice import stretch, tile
 
 
 def _region(lo, hi):

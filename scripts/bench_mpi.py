@@ -47,7 +47,7 @@ def busiest_rank_cpu(cpu_file, ranks):
 
 
 def run(psph, ic, workdir, ranks, time_max):
-    from psph_tools.suite.problem import physics_parameters
+    from psph_tools.param_file import physics_parameters
 
     params = physics_parameters(ROOT / "params" / "sedov.param")
     params |= {"TimeMax": time_max, "TimeBetSnapshot": time_max}

@@ -6,5 +6,6 @@ solver, Sod tube), sedov (Sedov-Taylor blast), sod (Sod-tube accuracy measures),
 SPH kernels and their projections), sph_map (SPH slices and projections onto pixel maps), kh
 (Kelvin-Helmholtz growth rate and mode amplitude), mixing (colour-mixing fraction), blob
 (surviving cloud fraction of the blob test) and suite (the scripts/suite test runner).
-Import with scripts/ on sys.path.
+Import with scripts/ on the import path; psph_tools.suite also needs the repository root there
+(for the package ics, the IC generators), as scripts/suite sets PYTHONPATH.
 """

@@ -36,7 +36,7 @@ def make_ic(source, problem, path):
 def run(psph, source, problem, ic, out, ranks, overrides):
     sys.path.insert(0, str(source / "scripts"))
     from psph_tools.mpirun import mpirun_command
-    from psph_tools.suite.problem import physics_parameters
+    from psph_tools.param_file import physics_parameters
 
     params = physics_parameters(source / "params" / f"{problem}.param") | overrides
     lines = [f"InitCondFile {ic}", f"OutputDir {out}"] + [f"{k} {v}" for k, v in params.items()]

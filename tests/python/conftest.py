@@ -1,4 +1,4 @@
-"""pytest setup: make psph_tools (scripts/) and the IC generators (ics/) importable."""
+"""pytest setup: make psph_tools (scripts/) and the package ics (the repository root) importable."""
 
 import sys
 from pathlib import Path
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-for folder in (ROOT / "scripts", ROOT / "ics"):
+for folder in (ROOT / "scripts", ROOT):
     if str(folder) not in sys.path:
         sys.path.insert(0, str(folder))
 
@@ -17,7 +17,7 @@ from psph_tools.mpirun import mpirun_command  # noqa: E402
 
 def _write_snapshot(path, time, box, pos, vel, mass, u, units=None, **datasets):
     """A psph-style snapshot: an IC file plus Time, /Units and extra PartType0 datasets."""
-    from gadget_hdf5 import write_ic
+    from ics.gadget_hdf5 import write_ic
 
     write_ic(path, pos, vel, mass, u, box)
     with h5py.File(path, "a") as f:
@@ -79,7 +79,7 @@ def run_psph():
 @pytest.fixture(scope="session")
 def sedov_ci_ic(tmp_path_factory):
     """The cold 32^3 Sedov lattice (ics/make_sedov.py --size ci --energy 0; psph injects E)."""
-    import make_sedov
+    from ics import make_sedov
 
     path = tmp_path_factory.mktemp("sedov_ci_ic") / "sedov_ic.hdf5"
     assert make_sedov.main([str(path), "--size", "ci", "--energy", "0"]) == 0

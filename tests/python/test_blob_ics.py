@@ -4,8 +4,8 @@ import h5py
 import numpy as np
 import pytest
 
-import make_blob
-from lattice import inside_sphere
+from ics import make_blob
+from ics.lattice import inside_sphere
 
 
 @pytest.fixture(scope="module")

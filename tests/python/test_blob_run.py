@@ -18,9 +18,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-import make_blob
+from ics import make_blob
 from conftest import _run_psph
-from gadget_hdf5 import write_ic
+from ics.gadget_hdf5 import write_ic
 from psph_tools.blob import surviving_fraction
 from psph_tools.conservation import load_conservation
 from psph_tools.snapshot import load_snapshot

@@ -6,9 +6,9 @@ import h5py
 import numpy as np
 import pytest
 
-from gadget_binary import write_gadget_binary
-from gadget_hdf5 import write_ic
-from lattice import bcc_lattice
+from ics.gadget_binary import write_gadget_binary
+from ics.gadget_hdf5 import write_ic
+from ics.lattice import bcc_lattice
 
 UNITS = {"UnitLength_in_cm": 1, "UnitMass_in_g": 1, "UnitVelocity_in_cm_per_s": 1}
 

@@ -13,8 +13,8 @@ import pytest
 from scipy.spatial import cKDTree
 
 from conftest import ROOT, psph_binary
-from lattice import support_radius
-from make_glass import GlassSpec, default_cache_dir, glass, load_glass
+from ics.lattice import support_radius
+from ics.make_glass import GlassSpec, default_cache_dir, glass, load_glass
 from psph_tools.kernels import kernel_function
 from psph_tools.snapshot import load_snapshot
 

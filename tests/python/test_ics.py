@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-import make_sedov
-import make_sod
+from ics import make_sedov
+from ics import make_sod
 from psph_tools.units import GADGET_UNITS
-from gadget_hdf5 import write_ic
+from ics.gadget_hdf5 import write_ic
 from psph_tools.units import specific_energy_from_temperature, temperature_from_specific_energy
 
 

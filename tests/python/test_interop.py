@@ -16,8 +16,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
-from gadget_hdf5 import write_ic
-from lattice import bcc_lattice
+from ics.gadget_hdf5 import write_ic
+from ics.lattice import bcc_lattice
 
 ROOT = Path(__file__).resolve().parents[2]
 REQUIREMENTS = ROOT / "scripts" / "requirements-interop.txt"

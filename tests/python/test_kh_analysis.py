@@ -145,8 +145,9 @@ def test_dense_ids_are_the_dense_phase_of_a_displaced_ic(tmp_path):
     # several particle layers) carries particles across the interface planes, so a colour from
     # the positions is wrong there. The dense particles are the 4x more massive ones, which
     # dense_ids must return from the IC's A alone, all of them and no others.
-    from psph_tools.suite import kh  # puts ics/ on sys.path for make_kh
-    import make_kh
+    from ics import make_kh
+    from psph_tools.suite import kh
+
     setup = replace(make_kh.setup_for("fig6", "ci"), layout="bcc", seed="eigenmode")
     kh.kh_ic_writer(setup, 32, "pressure-entropy")(tmp_path / "ic.hdf5")
     with h5py.File(tmp_path / "ic.hdf5") as f:

@@ -6,7 +6,7 @@ import h5py
 import numpy as np
 import pytest
 
-import make_kh
+from ics import make_kh
 from psph_tools.kh import kh_timescale
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from lattice import bcc_lattice, cubic_lattice, lattice_spacing, perturb, support_radius, wrap_into_box
+from ics.lattice import bcc_lattice, cubic_lattice, lattice_spacing, perturb, support_radius, wrap_into_box
 
 LO, HI = (0.5, -1.0, 2.0), (1.5, 0.5, 2.5)  # box 1 x 1.5 x 0.5, not at the origin
 CELLS = (4, 6, 2)

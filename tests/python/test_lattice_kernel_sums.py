@@ -3,8 +3,8 @@ kernel's analytic slope, the lattice's symmetry, the continuum limit and psph's 
 import h5py
 import numpy as np
 import pytest
-from gadget_hdf5 import write_ic
-from lattice import bcc_lattice
+from ics.gadget_hdf5 import write_ic
+from ics.lattice import bcc_lattice
 from psph_tools.kernels import kernel_function
 from psph_tools.lattice_kernel_sums import kernel_slope, stretched_bcc_kernel_sums
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from lattice import (cells_for_count, cells_for_density, cubic_lattice, fill_region,
+from ics.lattice import (cells_for_count, cells_for_density, cubic_lattice, fill_region,
                      inside_sphere, phase_mass, stretch, tile)
 
 

@@ -1,8 +1,8 @@
 """End-to-end: psph reads an IC, computes the first forces and writes snapshot 000."""
 import h5py
 import numpy as np
-from gadget_hdf5 import write_ic
-from lattice import bcc_lattice
+from ics.gadget_hdf5 import write_ic
+from ics.lattice import bcc_lattice
 from psph_tools.conservation import load_conservation
 
 

@@ -25,7 +25,7 @@ import pytest
 from conftest import psph_binary
 from psph_tools.mpirun import mpirun_command
 from psph_tools.rank_comparison import compare_runs
-from psph_tools.suite.problem import physics_parameters
+from psph_tools.param_file import physics_parameters
 
 ROOT = Path(__file__).resolve().parents[2]
 PARAMS = physics_parameters(ROOT / "params" / "sedov.param") | {

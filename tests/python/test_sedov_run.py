@@ -33,7 +33,7 @@ from psph_tools.conservation import energy_error, load_conservation
 from psph_tools.profiles import radial_distance, shock_radius
 from psph_tools.sedov import SedovBlast, sph_peak_radius
 from psph_tools.snapshot import load_snapshot
-from psph_tools.suite.problem import physics_parameters
+from psph_tools.param_file import physics_parameters
 from psph_tools.units import GADGET_UNITS
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -3,7 +3,7 @@
 import h5py
 import numpy as np
 
-from gadget_hdf5 import write_ic
+from ics.gadget_hdf5 import write_ic
 from psph_tools.snapshot import choose_gamma, load_snapshot
 from psph_tools.units import GADGET_UNITS
 

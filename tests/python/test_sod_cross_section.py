@@ -5,7 +5,7 @@ import h5py
 import numpy as np
 import pytest
 
-import make_sod
+from ics import make_sod
 
 N_LEFT = 8
 

@@ -38,7 +38,7 @@ import pytest
 
 from psph_tools.snapshot import load_snapshot
 from psph_tools.sod import REGIONS, format_breakdown, l1_breakdown, sod_metrics
-from psph_tools.suite.problem import physics_parameters
+from psph_tools.param_file import physics_parameters
 
 PARAMS_FILE = "params/sod.param"
 GAMMA = 5.0 / 3.0
@@ -59,7 +59,7 @@ def sod_run(work, ic, run_psph, label, **overrides):
 
 @pytest.fixture(scope="module")
 def sod_snapshots(tmp_path_factory, run_psph):
-    from make_sod import main as make_sod
+    from ics.make_sod import main as make_sod
 
     work = tmp_path_factory.mktemp("sod")
     ic = work / "sod_ic.hdf5"

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from lattice import cubic_lattice
-from tiling import cut_slab, cut_sphere, repeats_for_density, stretch_to_density, tile_region
+from ics.lattice import cubic_lattice
+from ics.tiling import cut_slab, cut_sphere, repeats_for_density, stretch_to_density, tile_region
 
 
 def _random_block(n=200, seed=3):

@@ -8,17 +8,16 @@ plane y = 1000 kpc) like the paper's Fig. 7.
 
 import numpy as np
 
+from ics import make_blob
+from ics.gadget_hdf5 import write_ic
+from ics.lattice import inside_sphere
 from psph_tools.blob import surviving_fraction
 from psph_tools.conservation import energy_error, load_conservation
 from psph_tools.snapshot import load_snapshot
 from psph_tools.sph_map import MapGrid, slice_map
-from psph_tools.suite import figures, paths  # noqa: F401  (paths: ics/ on sys.path)
+from psph_tools.suite import figures
 from psph_tools.suite.problem import Problem, RunSpec
 from psph_tools.suite.runner import run_summary
-
-import make_blob  # noqa: E402
-from lattice import inside_sphere  # noqa: E402
-from gadget_hdf5 import write_ic  # noqa: E402
 
 END_TIME = {"ci": 5.0, "small": 5.0, "paper": 5.0}  # tau_KH (Fig. 8 runs to 5)
 SNAPSHOT_INTERVAL = 0.25  # tau_KH

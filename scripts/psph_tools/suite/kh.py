@@ -40,15 +40,14 @@ from dataclasses import replace
 import h5py
 import numpy as np
 
+from ics import make_kh
+from ics.gadget_hdf5 import write_ic
 from psph_tools.kh import fit_growth_rate, mode_amplitude
 from psph_tools.mixing import mixed_fraction, overturned_fraction
 from psph_tools.snapshot import load_snapshot
 from psph_tools.sph_map import box_grid, slice_map
-from psph_tools.suite import figures, paths  # noqa: F401  (paths: ics/ on sys.path)
+from psph_tools.suite import figures
 from psph_tools.suite.problem import Problem, RunSpec
-
-import make_kh  # noqa: E402
-from gadget_hdf5 import write_ic  # noqa: E402
 
 END_TIME = {"ci": 1.5, "small": 3.0}  # tau_KH; paper: the last time of the paper's figure
 PAPER_END = {"wengen": 8.0, "fig5": 3.0, "fig6": 10.0}

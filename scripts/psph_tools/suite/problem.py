@@ -65,18 +65,3 @@ class Problem:
     def analyse(self, results, out_dir):
         """Write figures into out_dir; return (metrics dict, list of figure file names)."""
         raise NotImplementedError
-
-
-def read_param_file(path):
-    """Key -> value text of a psph parameter file (comments and blank lines dropped)."""
-    params = {}
-    for line in Path(path).read_text().splitlines():
-        words = line.split("%")[0].split()
-        if words:
-            params[words[0]] = " ".join(words[1:])
-    return params
-
-
-def physics_parameters(path):
-    """read_param_file without the file locations (InitCondFile, OutputDir), which a run sets."""
-    return {k: v for k, v in read_param_file(path).items() if k not in ("InitCondFile", "OutputDir")}

@@ -16,18 +16,13 @@ import time
 from pathlib import Path
 
 from psph_tools.mpirun import mpirun_command
+from psph_tools.param_file import write_param_file
 from psph_tools.suite.problem import RunResult
 from psph_tools.suite.progress import ProgressBar, parse_step
 
 FINISHED = "FINISHED"  # in a run directory: psph finished there (an empty marker)
 LEGS_WALL = "wall_seconds"  # in a run directory: wall seconds of all its legs so far
 SUMMARY = re.compile(r"run summary: steps (\d+), particle updates (\d+), wall ([0-9.eE+-]+) s")
-
-
-def write_param_file(path, params):
-    """A psph parameter file with one Key value per line."""
-    width = max(len(k) for k in params)
-    Path(path).write_text("".join(f"{k:<{width}}  {v}\n" for k, v in params.items()))
 
 
 def prepare(spec, directory, write_ic=True):

@@ -15,16 +15,16 @@ figure in the paper's layout (sedov_fig1.png)."""
 
 import numpy as np
 
+import plot_sedov  # scripts/
+from ics import make_sedov
+from ics.gadget_hdf5 import write_ic
 from psph_tools.conservation import energy_error
+from psph_tools.param_file import physics_parameters
 from psph_tools.sedov import sph_peak_radius
 from psph_tools.snapshot import choose_gamma, load_snapshot
 from psph_tools.suite import paths
-from psph_tools.suite.problem import Problem, RunSpec, physics_parameters
+from psph_tools.suite.problem import Problem, RunSpec
 from psph_tools.suite.runner import run_summary
-
-import make_sedov  # noqa: E402  (ics/)
-import plot_sedov  # noqa: E402  (scripts/)
-from gadget_hdf5 import write_ic  # noqa: E402
 
 PARAM_FILE = paths.ROOT / "params" / "sedov.param"
 ENERGY_ERG = 6.78e53

@@ -4,14 +4,14 @@ scripts/plot_sod.py and the measures of psph_tools.sod: L1 errors of rho, v_x, P
 
 import numpy as np
 
-from psph_tools.suite import paths
-from psph_tools.suite.problem import Problem, RunSpec, physics_parameters
+import plot_sod  # scripts/
+from ics import make_sod
+from ics.gadget_hdf5 import write_ic
+from psph_tools.param_file import physics_parameters
 from psph_tools.snapshot import choose_gamma, load_snapshot
 from psph_tools.sod import sod_metrics, star_regions
-
-import make_sod  # noqa: E402  (ics/, on the path through paths)
-import plot_sod  # noqa: E402  (scripts/)
-from gadget_hdf5 import write_ic  # noqa: E402
+from psph_tools.suite import paths
+from psph_tools.suite.problem import Problem, RunSpec
 
 PARAM_FILE = paths.ROOT / "params" / "sod.param"
 
