@@ -202,7 +202,7 @@ InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& b
     const std::uint32_t i = result.particles[k];
     const double rho_bar = p.mass[i] * p.y[i] / p.weight[i];  // m / dV (Hopkins 2012 eq. 8)
     f.a0.push_back(p.thermal_pred[i]);
-    // u: du = e_k / m_k; A: dA = (gamma - 1) du / rho_bar^(gamma - 1) (EOM-NOTES.md, traps)
+    // u: du = e_k / m_k; A: dA = (gamma - 1) du / rho_bar^(gamma - 1) (docs/equations.md)
     const double du = share[global_k[k]] / p.mass[i];
     f.da.push_back(energy ? du : (cfg.gamma - 1.0) * du / std::pow(rho_bar, cfg.gamma - 1.0));
   }

@@ -26,7 +26,7 @@ const std::array fields{
     SnapshotField{"Entropy", "Entropies", &Particles::entropy, {1, -1, -2}, -1,
                   "entropic function A, P = A rho^gamma"},
     SnapshotField{"NumberOfNeighbours", "NumberOfNeighbours", &Particles::num_ngb, {0, 0, 0}, 0,
-                  "effective neighbour number (4 pi / 3) H^3 ytilde / xtilde"},  // EOM-NOTES eq. 3
+                  "effective neighbour number (4 pi / 3) H^3 ytilde / xtilde"},  // docs/equations.md
     SnapshotField{"Alpha", "ViscosityParameters", &Particles::alpha, {0, 0, 0}, 0,
                   "artificial-viscosity coefficient"},
     SnapshotField{"Acceleration", "Accelerations", &Particles::acc, {0, 1, -2}, 0, "acceleration",

@@ -35,7 +35,7 @@ def test_time_max_equal_time_begin_writes_ic_accelerations(tmp_path, run_psph):
         assert f["Units"].attrs["UnitLength_in_cm"] == 1.0
     table = load_conservation(out / "conservation.txt")
     assert len(table["time"]) == 1
-    # E_th from the snapshot's InternalEnergy is the logged thermal energy (same u, EOM-NOTES).
+    # E_th from the snapshot's InternalEnergy is the logged thermal energy (docs/equations.md).
     with h5py.File(snaps[0]) as f:
         e_th = np.sum(f["PartType0/Masses"][...] * f["PartType0/InternalEnergy"][...])
     assert abs(e_th - table["E_th"][0]) <= 1e-12 * e_th

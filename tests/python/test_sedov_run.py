@@ -279,7 +279,7 @@ def test_no_grad_h_terms_break_energy_conservation_of_entropy_formulations(sedov
 
 
 def test_no_grad_h_terms_keep_energy_of_pressure_energy(sedov_run):
-    # Pressure-energy evolves u with the same f_ij as the EOM (EOM-NOTES.md, energy equation), so
+    # Pressure-energy evolves u with the same f_ij as the EOM (docs/equations.md), so
     # energy is conserved whatever f_ij is: the error stays at the adaptive-step level (measured
     # 1.9e-4 without, 3.6e-4 with the terms), the 1e-3 target of the adaptive runs.
     de = sedov_run("pressure-energy", GradHTerms=0).energy

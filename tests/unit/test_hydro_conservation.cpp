@@ -100,7 +100,7 @@ TEST_P(HydroConservation, MomentumAndAngularMomentumToRoundoff) {
   EXPECT_LE(b.angular, 1e-12 * b.angular_scale);
 }
 
-// For u formulations the energy equation is the pairwise counterpart of the EOM (EOM-NOTES.md)
+// For u formulations the energy equation is the pairwise counterpart of the EOM (docs/equations.md)
 // and the viscous heating that of the viscous force: the total power vanishes to roundoff.
 TEST_P(HydroConservation, EnergyRateBalancesForPressureEnergy) {
   if (GetParam().formulation != SphFormulation::pressure_energy) GTEST_SKIP();

@@ -1,4 +1,4 @@
-// The gradient test of EOM-NOTES.md: with x held fixed and every h re-solved from the constraint
+// The gradient test (docs/equations.md): x held fixed and every h re-solved from the constraint
 // (Hopkins 2012 eq. 3) to machine precision, m_i dv_i/dt = sum_j P_j d(dV_j)/d(r_i). The right
 // side is evaluated here by central finite differences of brute-force kernel-sum volumes
 // (all particles, minimum image; no code under test involved except the kernel shape), the
@@ -24,7 +24,7 @@ class ReferenceVolumes {
       : box_(box), num_ngb_(cfg.num_ngb), x_(p.size()), xtilde_(p.size()) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double thermal = p.entropy[i];  // == internal_energy in these ICs
-      // x_i of Hopkins (2012) eq. 14, 15, 19 (EOM-NOTES.md table)
+      // x_i of Hopkins (2012) eq. 14, 15, 19 (docs/equations.md table)
       x_[i] = cfg.formulation == SphFormulation::pressure_energy
                   ? (cfg.gamma - 1.0) * p.mass[i] * thermal
               : cfg.formulation == SphFormulation::pressure_entropy

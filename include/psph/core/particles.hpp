@@ -28,7 +28,7 @@ struct Particles {
   std::vector<double> weight;    // x_i, thermodynamic-volume weight of the formulation
   std::vector<double> y;         // y_i = sum_j x_j W_ij(h_i)
   std::vector<double> ytilde;    // ytilde_i = sum_j xtilde_j W_ij(h_i)
-  std::vector<double> gradh;     // a_i, the grad-h correction factor (EOM-NOTES.md)
+  std::vector<double> gradh;     // a_i, the grad-h correction factor (docs/equations.md)
   std::vector<double> pressure;  // P_i consistent with the evolved variable
   std::vector<double> sound_speed;
   std::vector<double> div_v;

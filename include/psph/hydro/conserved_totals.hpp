@@ -1,6 +1,6 @@
 #pragma once
 // Conserved totals of the gas, with the thermal energy that the EOM conserves: from the
-// formulation's own volume dV_i = x_i / y_i (EOM-NOTES.md, traps), not from the kernel density.
+// formulation's own volume dV_i = x_i / y_i (docs/equations.md), not from the kernel density.
 #include <array>
 #include <cstdint>
 

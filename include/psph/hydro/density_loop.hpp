@@ -1,7 +1,7 @@
 #pragma once
 // The density loop, one template for every formulation and kernel. Per active particle i:
 // solve the h constraint (Hopkins 2012 eq. 3) on a cached candidate list, then the kernel sums
-// y_i, ytilde_i, their h-derivatives and the grad-h factor a_i (EOM-NOTES.md), the kernel mass
+// y_i, ytilde_i, their h-derivatives and the grad-h factor a_i (docs/equations.md), the kernel mass
 // density rho_i (§3.4), P_i and c_i consistent with the evolved variable, div v and |curl v|;
 // with ArtViscScheme cullen-dehnen also the shock indicator, which raises alpha_i.
 // Reads the predicted state (vel_pred, thermal_pred), so x_j uses the current u_j or A_j.
@@ -121,7 +121,7 @@ inline void finish_velocity_terms(double h_inv4, DensitySums& s) {
   }
 }
 
-// The sums of DensitySums over the candidates within h (EOM-NOTES.md definitions). Velocity
+// The sums of DensitySums over the candidates within h (docs/equations.md, volumes). Velocity
 // derivatives are the standard SPH estimates, e.g. div v_i = (1/rho_i) sum_j m_j (v_j - v_i) .
 // grad_i W_ij(h_i) and curl v_i = (1/rho_i) sum_j m_j (v_j - v_i) x grad_i W_ij(h_i) (Monaghan
 // 1992, ARA&A 30, 543, §2); the tensor V and div a likewise.
@@ -172,7 +172,7 @@ void store_density(Particles& p, std::uint32_t i, const DensitySums& s,
   p.h[i] = search.h;
   p.num_ngb[i] = search.n;
   p.y[i] = s.y, p.ytilde[i] = s.ytilde, p.density[i] = s.rho;
-  // a_i = [(h/3 ytilde) dy/dh] / [1 + (h/3 ytilde) dytilde/dh] (EOM-NOTES.md), in sum form.
+  // a_i = [(h/3 ytilde) dy/dh] / [1 + (h/3 ytilde) dytilde/dh] (docs/equations.md), in sum form.
   p.gradh[i] = cfg.grad_h_terms && s.dytilde_q != 0.0 ? s.dy / s.dytilde_q : 0.0;
   const double rho_bar = p.mass[i] * s.y / p.weight[i];  // m / dV, dV = x / y (Hopkins 2012 eq. 8)
   const double pressure = consistent_pressure<Form::evolves>(rho_bar, p.thermal_pred[i], cfg.gamma);

@@ -1,7 +1,7 @@
 #pragma once
 // Injection of a thermal energy E into the N particles nearest a point (a point blast, feedback),
 // exact for every formulation: the total thermal energy the EOM conserves,
-// E_th = sum_i P_i dV_i / (gamma - 1) (EOM-NOTES.md), rises by E to the tolerance of its solve.
+// E_th = sum_i P_i dV_i / (gamma-1) (docs/equations.md), rises by E to the tolerance of its solve.
 // The energy is shared equally (top hat) or by the kernel weight; each particle's share e_k
 // changes its evolved variable:
 //   u formulations: u_k += e_k / m_k, exact since E_th = sum m u;

@@ -122,7 +122,7 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, double gamm
   p.acc[0][i] = s.fx * m_inv, p.acc[1][i] = s.fy * m_inv, p.acc[2][i] = s.fz * m_inv;
   p.vsig_max[i] = s.vsig_max;
   if constexpr (Form::evolves == ThermalVariable::energy) {
-    p.dthermal_dt[i] = (s.du_adiabatic + s.du_dissipative) * m_inv;  // EOM-NOTES.md energy eq.
+    p.dthermal_dt[i] = (s.du_adiabatic + s.du_dissipative) * m_inv;  // docs/equations.md eq. (3)
   } else {
     // m_i du_i = (dE_th/dA_i) dA_i: viscous and conductive heating into A, conserving energy
     // (formulation.hpp).

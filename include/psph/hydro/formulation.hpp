@@ -35,7 +35,7 @@ struct DensityVolume {
   static double weight(double m, double /*A*/, double /*gamma*/) { return m; }
   // E_th = sum A m rho^(gamma-1) / (gamma-1) with rho independent of A: dE/dA_k =
   // m_k rho_bar_k^(gamma-1) / (gamma-1), i.e. dA/dt = (gamma-1) du/dt / rho_bar^(gamma-1)
-  // (EOM-NOTES.md, traps), exact here.
+  // (docs/equations.md, consistency rules), exact here.
   static double energy_per_entropy(const HeatingState& k) {
     return k.m * std::pow(k.m * k.y / k.x, k.gamma - 1.0) / (k.gamma - 1.0);
   }
@@ -63,7 +63,7 @@ struct EntropyVolume {
   //   dE_th/dx_k = y_k^(gamma-1) (1/(gamma-1) + s a_k) + sum_i g_i W_ik(h_i),
   //   dE_th/dA_k = dE_th/dx_k * x_k / (gamma A_k).
   // For a smooth field sum_i g_i W_ik ~ y_k^(gamma-1) (1 - s a_k), and this is the
-  // (gamma-1) du/dt / rho_bar^(gamma-1), rho_bar = y / A^(1/gamma), of EOM-NOTES.md (traps); the
+  // (gamma-1) du/dt / rho_bar^(gamma-1), rho_bar = y / A^(1/gamma), of docs/equations.md; the
   // neighbour sum makes the viscous heating conserve energy exactly rather than to O(noise).
   static double energy_per_entropy(const HeatingState& k) {
     const double s_a = k.h_tracks_x ? k.a : 0.0;
@@ -84,7 +84,7 @@ struct NumberWeight {
   static double tilde(double /*x*/) { return 1.0; }
 };
 
-// Pressure gradient of the general Lagrangian EOM (EOM-NOTES.md), or the non-conservative
+// Pressure gradient of the general Lagrangian EOM (docs/equations.md), or the non-conservative
 // (P_j - P_i) / (rho_i rho_j) form of Morris (1996).
 enum class PressureGradient { lagrangian, morris96 };
 

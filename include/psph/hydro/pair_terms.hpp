@@ -9,7 +9,7 @@
 
 namespace psph {
 
-// One half of the general EOM (EOM-NOTES.md, replaces Hopkins 2012 eq. 12-13):
+// One half of the general EOM (docs/equations.md eq. (2); Hopkins 2012 eq. 12-13):
 //   x_i x_j (P_i / y_i^2) f_ij dw_i  with  f_ij = 1 - (xtilde_j / x_j) a_i,
 // written as q_i (x_j - xtilde_j a_i) dw_i with q_i = x_i P_i / y_i^2.
 // m_i dv_i/dt = -sum_j [half(i,j) + half(j,i)] dx, and m_i du_i/dt = sum_j half(i,j) (v_ij . dx).

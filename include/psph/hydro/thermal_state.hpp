@@ -1,7 +1,7 @@
 #pragma once
 // Consistency between the IC/snapshot internal energy u and the evolved thermal variable.
 // The u that the EOM conserves is u_i = P_i dV_i / ((gamma - 1) m_i) with the formulation's own
-// volume dV_i = x_i / y_i (EOM-NOTES.md, traps); for the entropy formulations dV depends on A
+// volume dV_i = x_i / y_i (docs/equations.md); for the entropy formulations dV depends on A
 // itself (pressure-entropy: x = m A^(1/gamma)), so converting u to A needs an iteration.
 #include <cstddef>
 #include <cstdint>
