@@ -22,7 +22,7 @@ template <void (*F)(const Loc&)>
 void alone(const Loc& group, const FileCounts&, const Info&) { F(group); }
 void left_empty(const Loc&, const FileCounts&, const Info&) {}
 
-// GADGET flavour (snapshot-readers.md section 3). No Code attribute and no Config, Constants,
+// GADGET flavour (docs/snapshot-readers.md). No Code attribute and no Config, Constants,
 // FOF, Group or Subhalo group: they make yt take the file for SWIFT, AREPO, OWLS or a catalogue.
 constexpr std::array gadget_groups{
     SnapshotGroup{"Header", fill_gadget_header},
@@ -31,7 +31,7 @@ constexpr std::array gadget_groups{
     SnapshotGroup{"HydroScheme", with_info<fill_hydro_scheme>},
 };
 
-// SWIFT flavour (section 2). yt needs HydroScheme and SubgridScheme to exist (both may be empty);
+// SWIFT flavour (its section there). yt needs HydroScheme and SubgridScheme to exist (both may be empty);
 // pynbody reads InternalCodeUnits, yt and swiftsimio read Units.
 constexpr std::array swift_groups{
     SnapshotGroup{"Header", fill_swift_header},

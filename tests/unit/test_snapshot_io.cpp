@@ -1,4 +1,4 @@
-// Snapshot writer: layout and types that yt / pynbody need (/work/shared/formats/snapshot-readers.md),
+// Snapshot writer: layout and types that yt / pynbody need (docs/snapshot-readers.md),
 // bitwise round trip through the IC reader, unit metadata, and atomic replacement on failure.
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -162,7 +162,7 @@ TEST_F(SnapshotIo, ParametersNeverShadowHeaderAttributes) {
   EXPECT_EQ(stored_parameter_name("Time"), "psph:Time");
 }
 
-// Dimensions known independently of the code (snapshot-readers.md section 2; A = P / rho^gamma).
+// Dimensions known independently of the code (docs/snapshot-readers.md, SWIFT; A = P / rho^gamma).
 TEST_F(SnapshotIo, EveryDatasetCarriesConsistentUnits) {
   struct Expect { const char* name; double m, l, t; };
   const double g = 1.4;  // a non-default gamma, so that A's powers are not the 5/3 ones

@@ -1,5 +1,5 @@
 // SnapshotFormat swift: the structure and types that yt (swift frontend), pynbody (SwiftSnap) and
-// swiftsimio need (/work/shared/formats/snapshot-readers.md, sections 1 and 2), the same data as
+// swiftsimio need (docs/snapshot-readers.md: both layouts, SWIFT layout), the same data as
 // the GADGET layout, a bitwise round trip through the IC reader, and the atomic write.
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -158,7 +158,7 @@ TEST_F(SwiftSnapshot, DatasetsArePluralAndHoldTheSameData) {
     EXPECT_FALSE(has_link(swift.file, (std::string("/PartType0/") + singular).c_str())) << singular;
 }
 
-// Dimensions known independently of the code (snapshot-readers.md section 2; A = P / rho^gamma).
+// Dimensions known independently of the code (docs/snapshot-readers.md, SWIFT; A = P / rho^gamma).
 TEST_F(SwiftSnapshot, EveryDatasetCarriesSwiftUnitExponents) {
   struct Expect { const char* name; double m, l, t; };
   const double g = 1.4;  // a non-default gamma, so that A's powers are not the 5/3 ones

@@ -49,7 +49,7 @@ inline double viscosity_pair(double m_i, double m_j, double pi_ij, double dw_i, 
 }
 
 // Artificial thermal conductivity of Price (2008, J. Comput. Phys. 227, 10040; its conduction
-// term and signal velocity v_sig^u: equation numbers not checked, /work/shared/paper has no copy):
+// term and signal velocity v_sig^u: equation numbers not checked against the paper):
 //   m_i du_i/dt = m_i m_j alpha_u v_u (u_i - u_j) / rho_ij * (dW/dr)_ij
 // with v_u = sqrt(|P_i - P_j| / rho_ij), rho_ij = (rho_i + rho_j) / 2 and (dW/dr)_ij the mean
 // over h_i and h_j (dw r). (dW/dr) < 0: heat flows from the hotter particle. Everything but

@@ -1,6 +1,6 @@
 #pragma once
 // The two snapshot layouts psph writes (parameter SnapshotFormat; what each reader needs is in
-// /work/shared/formats/snapshot-readers.md): the same datasets, named and described two ways.
+// docs/snapshot-readers.md): the same datasets, named and described two ways.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -8,8 +8,8 @@
 namespace psph {
 
 enum class SnapshotFormat {
-  gadget,  // GADGET flavour (section 3): yt gadget_hdf5, pynbody GadgetHDFSnap
-  swift,   // SWIFT flavour (section 2): yt swift, pynbody SwiftSnap, swiftsimio
+  gadget,  // GADGET flavour (its section): yt gadget_hdf5, pynbody GadgetHDFSnap
+  swift,   // SWIFT flavour (its section): yt swift, pynbody SwiftSnap, swiftsimio
 };
 
 std::string_view snapshot_format_name(SnapshotFormat format);

@@ -1,6 +1,6 @@
 #pragma once
-// The attributes of the groups besides PartType0 in the GADGET layout (section 3 of
-// /work/shared/formats/snapshot-readers.md), and the parts both layouts share. Each function
+// The attributes of the groups besides PartType0 in the GADGET layout (its section in
+// docs/snapshot-readers.md), and the parts both layouts share. Each function
 // fills a group that the writer has created (see snapshot_layout.hpp for the order).
 #include <string>
 

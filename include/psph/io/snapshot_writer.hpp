@@ -17,8 +17,8 @@ namespace psph {
 using SnapshotWriteHook = std::function<void(const std::string& object)>;
 
 // Collective over comm: writes the snapshot of the particles of all ranks, in the layout
-// info.format (docs/snapshot-format.md): GADGET flavour (/work/shared/formats/snapshot-readers.md,
-// sections 1 and 3), which yt (gadget_hdf5) and pynbody read, or SWIFT flavour (sections 1 and 2),
+// info.format (docs/snapshot-format.md): GADGET flavour (docs/snapshot-readers.md,
+// sections on both layouts and GADGET), read by yt (gadget_hdf5) and pynbody, or SWIFT flavour,
 // which yt (swift), pynbody and swiftsimio read. The datasets are the same (snapshot_fields.hpp);
 // snapshot_layout.hpp holds what differs.
 //

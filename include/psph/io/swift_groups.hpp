@@ -1,6 +1,6 @@
 #pragma once
-// The attributes of the groups besides PartType0 in the SWIFT layout (section 2 of
-// /work/shared/formats/snapshot-readers.md), read by yt's swift frontend, pynbody's SwiftSnap and
+// The attributes of the groups besides PartType0 in the SWIFT layout (its section in
+// docs/snapshot-readers.md), read by yt's swift frontend, pynbody's SwiftSnap and
 // swiftsimio. Numbers are 1-element arrays where SWIFT writes them so (swiftsimio reads [0]).
 // Each function fills a group that the writer has created (see snapshot_layout.hpp).
 #include "psph/io/hdf5_location.hpp"
