@@ -5,8 +5,8 @@ from pathlib import Path
 
 import numpy as np
 
-from lattice import cubic_lattice, wrap_into_box
-from make_glass import fill_with_glass
+from ics.lattice import cubic_lattice, wrap_into_box
+from ics.make_glass import fill_with_glass
 
 GLASS_BLOCK = 32  # cells per side of the glass block tiled into the box
 

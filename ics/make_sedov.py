@@ -26,15 +26,14 @@ includes the hot particles) and does not add exactly E.
 """
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from cube_layout import add_layout_arguments, glass_options, layout_positions  # noqa: E402
-from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import lattice_spacing, support_radius  # noqa: E402
+if not __package__:  # run as a command: ics/command_path.py
+    import command_path  # noqa: F401
+from ics.cube_layout import add_layout_arguments, glass_options, layout_positions  # noqa: E402
+from ics.gadget_hdf5 import write_ic  # noqa: E402
+from ics.lattice import lattice_spacing, support_radius  # noqa: E402
 from psph_tools.units import GADGET_UNITS as UNITS  # noqa: E402
 from psph_tools.units import PROTON_MASS_G, YEAR_S, specific_energy_from_temperature  # noqa: E402
 

@@ -11,15 +11,14 @@ energy u = c^2 / (gamma (gamma - 1)) gives the sound speed c at the start.
 Sizes: ci 16^3, small 64^3, paper 128^3 (the paper's resolution).
 """
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from cube_layout import add_layout_arguments, glass_options, layout_positions  # noqa: E402
-from gadget_hdf5 import write_ic  # noqa: E402
-from lattice import support_radius  # noqa: E402
+if not __package__:  # run as a command: ics/command_path.py
+    import command_path  # noqa: F401
+from ics.cube_layout import add_layout_arguments, glass_options, layout_positions  # noqa: E402
+from ics.gadget_hdf5 import write_ic  # noqa: E402
+from ics.lattice import support_radius  # noqa: E402
 
 SIZES = {"ci": 16, "small": 64, "paper": 128}
 

@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from conftest import psph_binary
+from ics.gadget_hdf5 import write_ic
+from ics.make_turbulence import turbulence_particles
 from psph_tools.conservation import load_conservation
 from psph_tools.mpirun import mpirun_command
 from psph_tools.rank_comparison import compare_runs
-from make_turbulence import turbulence_particles
-from gadget_hdf5 import write_ic
 
 PARAMS = {"TimeMax": "0.3", "TimeBetSnapshot": "0.15", "MaxSizeTimestep": "0.01",
           "SphFormulation": "pressure-entropy", "TurbDriveAcceleration": "0.5",

@@ -8,14 +8,14 @@ the Kolmogorov level C_K eps^(2/3), mean h dotted), turbulence_mach.png (Mach hi
 
 import numpy as np
 
+from ics import make_turbulence
+from ics.gadget_hdf5 import write_ic
 from psph_tools import turbulence
+from psph_tools.param_file import physics_parameters
 from psph_tools.snapshot import load_snapshot
 from psph_tools.suite import paths
-from psph_tools.suite.problem import Problem, RunSpec, physics_parameters
+from psph_tools.suite.problem import Problem, RunSpec
 from psph_tools.suite.runner import run_summary
-
-import make_turbulence  # noqa: E402  (ics/)
-from gadget_hdf5 import write_ic  # noqa: E402
 
 PARAM_FILE = paths.ROOT / "params" / "turbulence.param"
 FIGURE, MACH_FIGURE = "turbulence_fig9.png", "turbulence_mach.png"
