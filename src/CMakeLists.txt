@@ -11,6 +11,7 @@ file(GLOB_RECURSE PSPH_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tree/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/domain/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/hydro/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/timestep/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/gravity/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 list(FILTER PSPH_CORE_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 target_sources(psph_core PRIVATE ${PSPH_CORE_SOURCES})
