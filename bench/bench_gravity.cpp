@@ -1,0 +1,142 @@
+// Tree gravity on a Hernquist (1990) sphere of 1e5 equal-mass particles (M = a = G = 1, cut at
+// r = 100 a, Plummer-equivalent softening 0.01 a): the 50/90/99th percentile relative force
+// errors |a_tree - a_direct| / |a_direct| on 1000 random targets against direct summation over all
+// particles, the momentum error |sum m a| / sum m |a| and the cost per particle, for several
+// ErrTolForceAcc values and octree leaf sizes. GADGET-2's sequence: the old accelerations the
+// relative criterion needs come from a first, geometric (theta = 0.5) tree force. Run
+// single-threaded with OMP_NUM_THREADS=1.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "psph/core/box.hpp"
+#include "psph/gravity/direct_gravity.hpp"
+#include "psph/gravity/gravity_tree.hpp"
+#include "psph/gravity/softened_pair.hpp"
+#include "psph/gravity/tree_gravity.hpp"
+#include "psph/tree/octree.hpp"
+
+namespace psph::gravity {
+namespace {
+
+constexpr std::size_t kNumParticles = 100'000;
+constexpr std::size_t kNumTargets = 1000;
+constexpr double kCutRadius = 100.0;
+constexpr double kEps = 0.01;
+
+struct Halo {
+  Vec3Field pos;
+  std::vector<double> mass, h;
+  std::vector<std::uint32_t> targets;
+  GravityResult exact;           // at targets
+  std::vector<double> first_acc; // |a| of the geometric first force, per particle
+
+  Halo() {
+    std::mt19937_64 rng(1990);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::normal_distribution<double> gauss;
+    // Inverse of M(<r)/M = r^2 / (r + a)^2 (Hernquist 1990, eq. 3), truncated at kCutRadius.
+    const double q_max = kCutRadius / (kCutRadius + 1.0);
+    for (std::size_t i = 0; i < kNumParticles; ++i) {
+      const double q = q_max * std::sqrt(u(rng));
+      const double r = q / (1.0 - q);
+      const std::array<double, 3> d{gauss(rng), gauss(rng), gauss(rng)};
+      const double norm = std::hypot(d[0], d[1], d[2]);
+      for (int a = 0; a < 3; ++a) pos[a].push_back(r * d[a] / norm);
+    }
+    mass.assign(kNumParticles, 1.0 / kNumParticles);
+    h.assign(kNumParticles, spline_support_per_plummer_eps * kEps);
+    std::vector<std::uint32_t> all(kNumParticles);
+    std::iota(all.begin(), all.end(), 0u);
+    std::shuffle(all.begin(), all.end(), rng);
+    targets.assign(all.begin(), all.begin() + kNumTargets);
+    exact = direct_gravity(pos, mass, h, 1.0, targets);
+    const GravityResult first = forces(GravityOptions{}, {}, gravity_leaf_size);
+    for (std::size_t i = 0; i < kNumParticles; ++i)
+      first_acc.push_back(std::hypot(first.acc[0][i], first.acc[1][i], first.acc[2][i]));
+  }
+
+  GravityResult forces(const GravityOptions& o, std::span<const double> old,
+                       std::uint32_t leaf) const {
+    Octree octree(leaf);
+    octree.build(pos, h, mass, Box{{0.0, 0.0, 0.0}, false});
+    const GravityTree tree(octree, pos, mass, h);
+    return tree_gravity(tree, o, old);
+  }
+};
+
+const Halo& halo() {
+  static const Halo set;
+  return set;
+}
+
+double momentum_error(const GravityResult& r, std::span<const double> mass) {
+  std::array<double, 3> total{};
+  double scale = 0.0;
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    for (int a = 0; a < 3; ++a) total[a] += mass[i] * r.acc[a][i];
+    scale += mass[i] * std::hypot(r.acc[0][i], r.acc[1][i], r.acc[2][i]);
+  }
+  return std::hypot(total[0], total[1], total[2]) / scale;
+}
+
+void report_errors(benchmark::State& state, const Halo& s, const GravityResult& r) {
+  std::vector<double> err;
+  for (std::size_t t = 0; t < s.targets.size(); ++t) {
+    const std::uint32_t i = s.targets[t];
+    const double d = std::hypot(r.acc[0][i] - s.exact.acc[0][t], r.acc[1][i] - s.exact.acc[1][t],
+                                r.acc[2][i] - s.exact.acc[2][t]);
+    err.push_back(d / std::hypot(s.exact.acc[0][t], s.exact.acc[1][t], s.exact.acc[2][t]));
+  }
+  std::sort(err.begin(), err.end());
+  for (int p : {50, 90, 99})
+    state.counters["err_p" + std::to_string(p)] = err[p * (err.size() - 1) / 100];
+  state.counters["momentum_err"] = momentum_error(r, s.mass);
+  state.counters["interactions"] =
+      static_cast<double>(r.node_interactions + r.particle_interactions) / kNumParticles;
+  state.counters["s_per_particle"] = benchmark::Counter(
+      kNumParticles, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// Args: ErrTolForceAcc x 1e4, leaf size. Timed: octree build, moments and the tree walk.
+void BM_RelativeCriterion(benchmark::State& state) {
+  const Halo& s = halo();
+  GravityOptions o;
+  o.err_tol_force_acc = static_cast<double>(state.range(0)) * 1e-4;
+  GravityResult r;
+  for (auto _ : state) r = s.forces(o, s.first_acc, static_cast<std::uint32_t>(state.range(1)));
+  report_errors(state, s, r);
+}
+
+// Args: opening angle x 100, quadrupole (1) or monopole (0): the first force computation.
+void BM_GeometricCriterion(benchmark::State& state) {
+  const Halo& s = halo();
+  GravityOptions o;
+  o.criterion = OpeningCriterion::geometric;
+  o.opening_angle = static_cast<double>(state.range(0)) * 1e-2;
+  o.quadrupole = state.range(1) != 0;
+  GravityResult r;
+  for (auto _ : state) r = s.forces(o, {}, gravity_leaf_size);
+  report_errors(state, s, r);
+}
+
+BENCHMARK(BM_RelativeCriterion)
+    ->ArgNames({"ErrTolForceAcc_e4", "leaf"})
+    ->Args({200, 8})->Args({100, 8})->Args({50, 8})->Args({25, 8})->Args({10, 8})
+    ->Args({50, 4})->Args({50, 16})->Args({50, 64})
+    ->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeometricCriterion)
+    ->ArgNames({"theta_e2", "quadrupole"})
+    ->Args({50, 1})->Args({50, 0})->Args({70, 1})->Args({70, 0})
+    ->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace psph::gravity
+
+BENCHMARK_MAIN();
