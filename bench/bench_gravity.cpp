@@ -126,6 +126,20 @@ void BM_GeometricCriterion(benchmark::State& state) {
   report_errors(state, s, r);
 }
 
+// The octree build and the quadrupole sweep alone (what a force computation pays before walking).
+void BM_BuildAndMoments(benchmark::State& state) {
+  const Halo& s = halo();
+  for (auto _ : state) {
+    Octree octree(gravity_leaf_size);
+    octree.build(s.pos, s.h, s.mass, Box{{0.0, 0.0, 0.0}, false});
+    const GravityTree tree(octree, s.pos, s.mass, s.h);
+    benchmark::DoNotOptimize(tree.nodes().data());
+  }
+  state.counters["s_per_particle"] = benchmark::Counter(
+      kNumParticles, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_BuildAndMoments)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RelativeCriterion)
     ->ArgNames({"ErrTolForceAcc_e4", "leaf"})
     ->Args({200, 8})->Args({100, 8})->Args({50, 8})->Args({25, 8})->Args({10, 8})
