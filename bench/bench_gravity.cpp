@@ -18,6 +18,7 @@
 #include "psph/core/box.hpp"
 #include "psph/gravity/direct_gravity.hpp"
 #include "psph/gravity/gravity_tree.hpp"
+#include "psph/gravity/momentum_error.hpp"
 #include "psph/gravity/softened_pair.hpp"
 #include "psph/gravity/tree_gravity.hpp"
 #include "psph/tree/octree.hpp"
@@ -74,16 +75,6 @@ struct Halo {
 const Halo& halo() {
   static const Halo set;
   return set;
-}
-
-double momentum_error(const GravityResult& r, std::span<const double> mass) {
-  std::array<double, 3> total{};
-  double scale = 0.0;
-  for (std::size_t i = 0; i < mass.size(); ++i) {
-    for (int a = 0; a < 3; ++a) total[a] += mass[i] * r.acc[a][i];
-    scale += mass[i] * std::hypot(r.acc[0][i], r.acc[1][i], r.acc[2][i]);
-  }
-  return std::hypot(total[0], total[1], total[2]) / scale;
 }
 
 void report_errors(benchmark::State& state, const Halo& s, const GravityResult& r) {

@@ -12,6 +12,7 @@
 #include "psph/core/box.hpp"
 #include "psph/gravity/direct_gravity.hpp"
 #include "psph/gravity/gravity_tree.hpp"
+#include "psph/gravity/momentum_error.hpp"
 #include "psph/gravity/tree_gravity.hpp"
 #include "psph/tree/octree.hpp"
 
@@ -82,17 +83,6 @@ std::vector<double> relative_errors(const GravityResult& a, const GravityResult&
 
 double percentile(const std::vector<double>& sorted, double p) {
   return sorted[static_cast<std::size_t>(p / 100.0 * (sorted.size() - 1))];
-}
-
-// |sum m a| / sum m |a|: zero for pairwise antisymmetric forces.
-double momentum_error(const GravityResult& r, std::span<const double> mass) {
-  std::array<double, 3> total{};
-  double scale = 0.0;
-  for (std::size_t i = 0; i < mass.size(); ++i) {
-    for (int a = 0; a < 3; ++a) total[a] += mass[i] * r.acc[a][i];
-    scale += mass[i] * std::hypot(r.acc[0][i], r.acc[1][i], r.acc[2][i]);
-  }
-  return std::hypot(total[0], total[1], total[2]) / scale;
 }
 
 GravityOptions geometric(double theta, bool quadrupole) {
