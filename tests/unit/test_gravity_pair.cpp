@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
 
 #include "psph/core/constants.hpp"
 #include "psph/core/units.hpp"
 #include "psph/gravity/gravitational_constant.hpp"
 #include "psph/gravity/softened_pair.hpp"
+#include "psph/gravity/softening.hpp"
 #include "psph/kernels/cubic_spline.hpp"
 
 namespace psph::gravity {
@@ -76,6 +80,21 @@ TEST(GravityPair, CentralPotentialIsPlummerEquivalent) {
   const double gm = 1.7, eps = 0.03;
   const PairTerm p = softened_pair(gm, 0.0, spline_support_per_plummer_eps * eps);
   EXPECT_NEAR(p.potential, -gm / eps, 1e-14 * gm / eps);
+}
+
+TEST(GravitySoftening, SupportsFollowTheTypeTable) {
+  const SofteningTable eps{0.1, 0.2, 0.0, 0.0, 0.4, 0.0};
+  const std::vector<std::uint8_t> types{0, 1, 4, 1};
+  const std::vector<double> h = spline_supports(types, eps);
+  ASSERT_EQ(h.size(), 4u);
+  EXPECT_DOUBLE_EQ(h[0], 2.8 * 0.1);
+  EXPECT_DOUBLE_EQ(h[1], 2.8 * 0.2);
+  EXPECT_DOUBLE_EQ(h[2], 2.8 * 0.4);
+  // A type without a softening length, or outside 0..5, is an error naming the particle.
+  const std::vector<std::uint8_t> unsoftened{0, 2};
+  EXPECT_THROW(spline_supports(unsoftened, eps), std::invalid_argument);
+  const std::vector<std::uint8_t> bad{6};
+  EXPECT_THROW(spline_supports(bad, eps), std::invalid_argument);
 }
 
 TEST(GravityUnits, GInKpcSolarMassKmPerSecond) {
