@@ -40,7 +40,7 @@ def test_density_profile_within_poisson_errors(halo):
     # chi^2 of 15 bins below its 99.9% point, 37.7.
     assert np.all(np.abs(counts - expected) < 4.0 * np.sqrt(expected))
     assert np.sum((counts - expected) ** 2 / expected) < 37.7
-    assert np.all(np.sum(halo["mass"]) == pytest.approx(frac(100.0), rel=1e-12))
+    assert np.sum(halo["mass"]) == pytest.approx(frac(100.0), rel=1e-12)  # the truncated mass
 
 
 def test_velocity_dispersion_within_sampling_errors(halo):
