@@ -109,6 +109,7 @@ void Octree::build(const Vec3Field& pos, std::span<const double> h, std::span<co
   if (n == 0) {
     order_.clear();
     h_.clear();
+    leaf_of_.clear();
     for (auto& p : pos_) p.clear();
     return;
   }
@@ -118,6 +119,7 @@ void Octree::build(const Vec3Field& pos, std::span<const double> h, std::span<co
   std::vector<std::uint64_t> keys(n);
   order_.resize(n);
   h_.resize(n);
+  leaf_of_.resize(n);
   for (auto& p : pos_) p.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     keys[k] = sorted[k].first;
@@ -189,9 +191,16 @@ void Octree::store_node(std::uint32_t index, const Summary& s, std::uint32_t beg
   node.next = static_cast<std::uint32_t>(nodes_.size());
   node.leaf = leaf;
   cell.mass = s.mass;
+  if (leaf)
+    for (std::uint32_t k = begin; k < end; ++k) leaf_of_[order_[k]] = index;
 }
 
-void Octree::relabel_in_tree_order() { std::iota(order_.begin(), order_.end(), 0u); }
+void Octree::relabel_in_tree_order() {
+  std::vector<std::uint32_t> leaf_of(order_.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) leaf_of[k] = leaf_of_[order_[k]];
+  leaf_of_ = std::move(leaf_of);
+  std::iota(order_.begin(), order_.end(), 0u);
+}
 
 void Octree::refresh_h(std::span<const double> h) {
   if (h.size() != order_.size())
@@ -210,5 +219,52 @@ double Octree::subtree_h_max(std::uint32_t index) const {
     h_max = std::max(h_max, nodes_[c].h_max);
   return h_max;
 }
+
+// Walks with minimum images only if the target box widened by the largest reach of the search
+// crosses a periodic face (as search() does for a ball).
+template <bool Symmetric>
+void Octree::gather_near(std::uint32_t node, double reach, NeighbourBlock& out) const {
+  reach = std::max(reach, 0.0);
+  if (nodes_.empty()) return out.clear(reach, false);
+  const OctreeNode& target = nodes_[node];
+  const double margin = 2e-14 * coordinate_scale_;  // as search(): |x| <= coordinate_scale_
+  const double outer = Symmetric ? std::max(reach, nodes_[0].h_max) : reach;
+  bool crosses = false;
+  for (int a = 0; a < 3; ++a) {
+    const double extent = target.box_half[a] + outer + margin;
+    crosses |= target.box_centre[a] - extent < 0.0 || target.box_centre[a] + extent > box_.size[a];
+  }
+  out.clear(reach, box_.periodic && crosses);
+  if (out.wrap)
+    gather_walk<true, Symmetric>(target, reach, margin, out);
+  else
+    gather_walk<false, Symmetric>(target, reach, margin, out);
+}
+
+// The stackless walk of walk() with the target box for the query point: a node is opened unless
+// its box lies at or beyond the limit from the target box, a particle kept if it lies within it.
+template <bool Wrap, bool Symmetric>
+void Octree::gather_walk(const OctreeNode& target, double reach, double margin,
+                         NeighbourBlock& out) const {
+  const auto limit = [reach](double h) { return Symmetric ? std::max(reach, h) : reach; };
+  const std::array<double, 3> zero{0.0, 0.0, 0.0};
+  traverse(
+      [&](const OctreeNode& node) {
+        const double node_limit = limit(node.h_max);
+        return box_distance2<Wrap>(node, target.box_centre, target.box_half, margin) >=
+               node_limit * node_limit;
+      },
+      [&](const OctreeNode& node) {
+        for (std::uint32_t k = node.begin; k < node.end; ++k) {
+          const OctreeNode point{{pos_[0][k], pos_[1][k], pos_[2][k]}, zero, 0.0, 0, 0, 0, true};
+          const double lim = limit(h_[k]);
+          if (box_distance2<Wrap>(point, target.box_centre, target.box_half, margin) < lim * lim)
+            out.push(order_[k], pos_[0][k], pos_[1][k], pos_[2][k], h_[k]);
+        }
+      });
+}
+
+template void Octree::gather_near<false>(std::uint32_t, double, NeighbourBlock&) const;
+template void Octree::gather_near<true>(std::uint32_t, double, NeighbourBlock&) const;
 
 }  // namespace psph

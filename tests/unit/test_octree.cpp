@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "psph/core/particles.hpp"
+#include "psph/tree/leaf_groups.hpp"
 #include "psph/tree/morton_key.hpp"
+#include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree.hpp"
 #include "psph/tree/smoothing_length_guess.hpp"
 
@@ -230,6 +232,44 @@ TEST_P(OctreeCase, WithinQueryMatchesBruteForceAtRandomPoints) {
     expect_same(tree_within(tree, x, r), brute_within(s, x, r), "point " + std::to_string(q));
     if (HasFatalFailure()) return;
   }
+}
+
+// The leaf-chunk blocks of the neighbour loops (leaf_groups.hpp): each particle's scan of its
+// chunk's block finds the brute-force neighbours, with the same separations, for the gather radius
+// h_i and for the symmetric search. Every particle is in `which`, grouped by its leaf.
+TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbour) {
+  const ParticleSet s = make_set(GetParam());
+  const Octree tree = build_tree(s, GetParam().leaf_size);
+  std::vector<std::uint32_t> all(s.size());
+  std::iota(all.begin(), all.end(), 0u);
+  const LeafGroups groups = group_by_leaf(tree, all);
+  ASSERT_EQ(groups.members.size(), s.size());
+  LeafScratch scratch;
+  const auto h_of = [&s](std::uint32_t i) { return s.h[i]; };
+  std::size_t total = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for_each_leaf_chunk<false>(tree, s.pos, groups.leaf[g], groups.of(g), h_of, scratch,
+                               [&](std::span<const std::uint32_t> chunk, const NeighbourBlock& b) {
+                                 for (const std::uint32_t i : chunk) {
+                                   std::vector<Neighbour> out;
+                                   scan_block(s.box, b, s.x(i), s.h[i], collector(out));
+                                   expect_same(sorted(out), brute_within(s, s.x(i), s.h[i]),
+                                               "within, particle " + std::to_string(i));
+                                   total += out.size();
+                                 }
+                               });
+    for_each_leaf_chunk<true>(tree, s.pos, groups.leaf[g], groups.of(g), h_of, scratch,
+                              [&](std::span<const std::uint32_t> chunk, const NeighbourBlock& b) {
+                                for (const std::uint32_t i : chunk) {
+                                  std::vector<Neighbour> out;
+                                  scan_block_symmetric(s.box, b, s.x(i), s.h[i], collector(out));
+                                  expect_same(sorted(out), brute_symmetric(s, s.x(i), s.h[i]),
+                                              "symmetric, particle " + std::to_string(i));
+                                }
+                              });
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(total, 10 * s.size());  // not vacuous: tens of neighbours per particle
 }
 
 TEST_P(OctreeCase, OrderIsAPermutation) {

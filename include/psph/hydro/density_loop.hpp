@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <iterator>
 #include <span>
 
 #include <fmt/format.h>
@@ -22,6 +23,8 @@
 #include "psph/hydro/smoothing_length.hpp"
 #include "psph/hydro/viscosity_switch.hpp"
 #include "psph/kernels/kernel.hpp"
+#include "psph/tree/leaf_groups.hpp"
+#include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {
@@ -58,26 +61,32 @@ void compute_weights(Particles& p, double gamma) {
     p.weight[i] = Form::volume::weight(p.mass[i], p.thermal_pred[i], gamma);
 }
 
+// Candidates of particle i within radius: from the block of its leaf chunk while that reaches so
+// far (the same particles in the same order as a tree walk from x_i), else from a walk of its own.
 template <class Form>
 void gather_candidates(const Octree& tree, const Particles& p, std::uint32_t i, double radius,
-                       NeighbourCandidates& c) {
+                       const NeighbourBlock& block, NeighbourCandidates& c) {
   c.clear(radius);
-  tree.for_each_within({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, radius,
-                       [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                         c.push(j, dx, dy, dz, r2, Form::h_weight::tilde(p.weight[j]));
-                       });
+  const auto push = [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+    c.push(j, dx, dy, dz, r2, Form::h_weight::tilde(p.weight[j]));
+  };
+  const std::array<double, 3> x{p.pos[0][i], p.pos[1][i], p.pos[2][i]};
+  if (radius <= block.reach)
+    scan_block(tree.box(), block, x, radius, push);
+  else
+    tree.for_each_within(x, radius, push);
 }
 
 // Solves the constraint of particle i starting from p.h[i]; re-gathers if h leaves the list.
 template <class Form, class K>
 HStatus solve_h(const Octree& tree, const Particles& p, std::uint32_t i, const HydroConfig& cfg,
-                NeighbourCandidates& c, SmoothingLengthSearch& s) {
+                const NeighbourBlock& block, NeighbourCandidates& c, SmoothingLengthSearch& s) {
   s = SmoothingLengthSearch{.h = p.h[i]};
   if (!(s.h > 0.0) || !std::isfinite(s.h)) return HStatus::failed;
   const double xtilde_i = Form::h_weight::tilde(p.weight[i]);
   HStatus status = HStatus::needs_wider_search;
   while (status == HStatus::needs_wider_search) {
-    gather_candidates<Form>(tree, p, i, search_margin * s.h, c);
+    gather_candidates<Form>(tree, p, i, search_margin * s.h, block, c);
     status = s.template iterate<K>(c, xtilde_i, cfg.num_ngb, cfg.max_ngb_deviation);
   }
   return status;
@@ -86,17 +95,16 @@ HStatus solve_h(const Octree& tree, const Particles& p, std::uint32_t i, const H
 // Adds neighbour j (mass m_j, velocity difference dv = v_j - v_i, separation n) to the velocity
 // sums; g = m_j w'(q) / r. Full gradient tensor and div a with the shock indicator, else div, curl.
 template <bool Shock>
-inline void add_velocity_terms(const Particles& p, std::uint32_t i, const Candidate& n, double g,
+inline void add_velocity_terms(const Particles& p, std::uint32_t i, std::uint32_t j,
+                               const std::array<double, 3>& dx, double r, double g,
                                const std::array<double, 3>& dv, DensitySums& s) {
-  const std::array<double, 3> dx{n.dx, n.dy, n.dz};
   if constexpr (Shock) {
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) s.shock.grad_v[3 * a + b] += g * dv[b] * dx[a];
-    const std::uint32_t j = n.index;
     double da_dx = 0.0;
     for (int a = 0; a < 3; ++a) da_dx += (p.acc[a][j] - p.acc[a][i]) * dx[a];
     s.shock.div_a += g * da_dx;
-    const double w = -(dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]) / n.r;  // v_ij . r_ij / r
+    const double w = -(dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]) / r;  // v_ij . r_ij / r
     s.shock.approach = std::max(s.shock.approach, -w);
   } else {
     s.div += g * (dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]);
@@ -131,20 +139,20 @@ DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCand
   DensitySums s;
   const double h_inv = 1.0 / h;
   const double vx = p.vel_pred[0][i], vy = p.vel_pred[1][i], vz = p.vel_pred[2][i];
-  for (const Candidate& n : c.list) {
-    const double q = n.r * h_inv;
+  for (std::size_t m = 0; m < c.size(); ++m) {
+    const double r = c.r[m], q = r * h_inv;
     if (q >= 1.0) continue;
-    const std::uint32_t j = n.index;
+    const std::uint32_t j = c.index[m];
     const double w = K::w(q), dw = K::dw_dq(q), x_j = p.weight[j], m_j = p.mass[j];
     s.y += x_j * w;
-    s.ytilde += n.xtilde * w;
+    s.ytilde += c.xtilde[m] * w;
     s.rho += m_j * w;
     s.dy += x_j * (3.0 * w + q * dw);
-    s.dytilde_q += n.xtilde * q * dw;
-    if (n.r == 0.0) continue;
+    s.dytilde_q += c.xtilde[m] * q * dw;
+    if (r == 0.0) continue;
     const std::array<double, 3> dv{p.vel_pred[0][j] - vx, p.vel_pred[1][j] - vy,
                                    p.vel_pred[2][j] - vz};
-    add_velocity_terms<Shock>(p, i, n, m_j * dw / n.r, dv, s);
+    add_velocity_terms<Shock>(p, i, j, {c.dx[m], c.dy[m], c.dz[m]}, r, m_j * dw / r, dv, s);
   }
   const double h_inv3 = h_inv * h_inv * h_inv;
   s.y *= h_inv3, s.ytilde *= h_inv3, s.rho *= h_inv3;
@@ -214,34 +222,56 @@ inline void check_h_fits_box(const Particles& p, const Box& box,
       p.h[i], p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], half_side));
 }
 
-// The density loop over `active` (OpenMP), with (Shock) or without the Cullen & Dehnen (2010)
-// shock indicator; throws RunError if some h fails. Returns the largest radius of any neighbour
-// search it made (the reach a halo must cover).
+// The first search radius of particle i (0 for an h that fails at once).
+inline double first_reach(const Particles& p, std::uint32_t i) {
+  return std::isfinite(p.h[i]) ? std::max(search_margin * p.h[i], 0.0) : 0.0;
+}
+
+// Solves h and stores the density fields of the particles of one chunk of a leaf; a failure is
+// kept (the lowest ID) in `failure`. Returns the largest search radius.
+template <class Form, class K, bool Shock>
+double chunk_density(Particles& p, const Octree& tree, const HydroConfig& cfg,
+                     std::span<const std::uint32_t> chunk, const NeighbourBlock& block,
+                     NeighbourCandidates& c, std::optional<HFailure>& failure) {
+  double reach = 0.0;
+  SmoothingLengthSearch s{.h = 0.0};
+  for (const std::uint32_t i : chunk) {
+    const HStatus status = solve_h<Form, K>(tree, p, i, cfg, block, c, s);
+    reach = std::max(reach, c.radius);
+    if (status != HStatus::converged) {
+#pragma omp critical(psph_density_failure)
+      if (!failure || p.id[i] < p.id[failure->index]) failure = HFailure{i, s};
+      continue;
+    }
+    const DensitySums sums = kernel_sums<Form, K, Shock>(p, i, c, s.h);
+    store_density<Form>(p, i, sums, s, cfg);
+    if constexpr (Shock) raise_alpha(p, i, sums, cfg);
+  }
+  return reach;
+}
+
+// The density loop over `active` (OpenMP over the leaves that hold them, leaf_groups.hpp), with
+// (Shock) or without the Cullen & Dehnen (2010) shock indicator; throws RunError if some h fails.
+// Returns the largest radius of any neighbour search it made (the reach a halo must cover).
 template <class Form, class K, bool Shock>
 double run_density_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
                         std::span<const std::uint32_t> active) {
   compute_weights<Form>(p, cfg.gamma);
+  const LeafGroups groups = group_by_leaf(tree, active);
   std::optional<HFailure> failure;
   double reach = 0.0;
-  const auto n = static_cast<std::int64_t>(active.size());
-#pragma omp parallel if (n >= min_parallel_neighbour_loop) reduction(max : reach)
+  const auto n = static_cast<std::int64_t>(groups.size());
+#pragma omp parallel if (std::ssize(active) >= min_parallel_neighbour_loop) reduction(max : reach)
   {
+    LeafScratch scratch;
     NeighbourCandidates c;
-    SmoothingLengthSearch s{.h = 0.0};
-#pragma omp for schedule(dynamic, 64)
-    for (std::int64_t k = 0; k < n; ++k) {
-      const std::uint32_t i = active[k];
-      const HStatus status = solve_h<Form, K>(tree, p, i, cfg, c, s);
-      reach = std::max(reach, c.radius);
-      if (status != HStatus::converged) {
-#pragma omp critical(psph_density_failure)
-        if (!failure || p.id[i] < p.id[failure->index]) failure = HFailure{i, s};
-        continue;
-      }
-      const DensitySums sums = kernel_sums<Form, K, Shock>(p, i, c, s.h);
-      store_density<Form>(p, i, sums, s, cfg);
-      if constexpr (Shock) raise_alpha(p, i, sums, cfg);
-    }
+    const auto reach_of = [&p](std::uint32_t i) { return first_reach(p, i); };
+    const auto body = [&](std::span<const std::uint32_t> chunk, const NeighbourBlock& block) {
+      reach = std::max(reach, chunk_density<Form, K, Shock>(p, tree, cfg, chunk, block, c, failure));
+    };
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t g = 0; g < n; ++g)
+      for_each_leaf_chunk<false>(tree, p.pos, groups.leaf[g], groups.of(g), reach_of, scratch, body);
   }
   if (failure) throw h_failure_error(p, *failure, cfg);
   check_h_fits_box(p, tree.box(), active);

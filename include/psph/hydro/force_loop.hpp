@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <span>
 #include <vector>
 
@@ -16,6 +17,8 @@
 #include "psph/hydro/parallel_threshold.hpp"
 #include "psph/hydro/viscosity_switch.hpp"
 #include "psph/kernels/kernel.hpp"
+#include "psph/tree/leaf_groups.hpp"
+#include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {
@@ -102,17 +105,18 @@ inline void add_pair(const ForceInput& a, const ForceInput& b, double dx, double
     s.heat_sum += b.g * kernel_w<K>(r, b.h_inv);
 }
 
+// The sums of particle i over the block of its leaf (complete for h_i <= block.reach).
 template <class Form, class K, bool Conduct>
-ForceSums particle_sums(const Particles& p, const Octree& tree, std::span<const ForceInput> in,
-                        std::uint32_t i, double alpha_u) {
+ForceSums particle_sums(const Particles& p, const Octree& tree, const NeighbourBlock& block,
+                        std::span<const ForceInput> in, std::uint32_t i, double alpha_u) {
   ForceSums s;
   s.vsig_max = in[i].c;  // a particle without neighbours still has a sound-crossing time
   s.heat_sum = in[i].g * kernel_w<K>(0.0, in[i].h_inv);  // the self term of the heating sum
-  tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                          [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                            if (r2 > 0.0)
-                              add_pair<Form, K, Conduct>(in[i], in[j], dx, dy, dz, r2, alpha_u, s);
-                          });
+  scan_block_symmetric(tree.box(), block, {p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
+                       [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+                         if (r2 > 0.0)
+                           add_pair<Form, K, Conduct>(in[i], in[j], dx, dy, dz, r2, alpha_u, s);
+                       });
   return s;
 }
 
@@ -133,16 +137,28 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, double gamm
   }
 }
 
+// OpenMP over the leaves that hold active particles: one symmetric gather per leaf, out to the
+// largest h of its active particles, narrowed per chunk (leaf_groups.hpp).
 template <class Form, class K, bool Conduct>
 void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
                     std::span<const std::uint32_t> active, std::span<const ForceInput> inputs) {
   const double alpha_u = cfg.conduction.alpha;
-  const auto n = static_cast<std::int64_t>(active.size());
-#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = active[k];
-    store_forces<Form>(p, i, particle_sums<Form, K, Conduct>(p, tree, inputs, i, alpha_u),
-                       cfg.gamma);
+  const LeafGroups groups = group_by_leaf(tree, active);
+  const auto n = static_cast<std::int64_t>(groups.size());
+#pragma omp parallel if (std::ssize(active) >= min_parallel_neighbour_loop)
+  {
+    LeafScratch scratch;
+    const auto reach_of = [&p](std::uint32_t i) { return p.h[i]; };
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t g = 0; g < n; ++g)
+      for_each_leaf_chunk<true>(
+          tree, p.pos, groups.leaf[g], groups.of(g), reach_of, scratch,
+          [&](auto chunk, const NeighbourBlock& block) {
+            for (const std::uint32_t i : chunk)
+              store_forces<Form>(
+                  p, i, particle_sums<Form, K, Conduct>(p, tree, block, inputs, i, alpha_u),
+                  cfg.gamma);
+          });
   }
 }
 

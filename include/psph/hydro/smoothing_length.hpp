@@ -14,23 +14,22 @@
 
 namespace psph {
 
-// One neighbour candidate: index, separation r_i - r_j, distance, smoothing-length weight.
-struct Candidate {
-  std::uint32_t index;
-  double dx, dy, dz, r, xtilde;
-};
-
-// Neighbour candidates of one particle: every j with r_ij < radius (complete for h <= radius).
+// Neighbour candidates of one particle: every j with r_ij < radius (complete for h <= radius), as
+// contiguous arrays (structure of arrays) so that the sums over them vectorise: index j,
+// separation r_i - r_j, distance, smoothing-length weight xtilde_j.
 struct NeighbourCandidates {
   double radius = 0.0;
-  std::vector<Candidate> list;
+  std::vector<std::uint32_t> index;
+  std::vector<double> dx, dy, dz, r, xtilde;
 
+  std::size_t size() const { return index.size(); }
   void clear(double new_radius) {
     radius = new_radius;
-    list.clear();
+    index.clear(), dx.clear(), dy.clear(), dz.clear(), r.clear(), xtilde.clear();
   }
-  void push(std::uint32_t j, double dx, double dy, double dz, double r2, double xtilde) {
-    list.push_back({j, dx, dy, dz, std::sqrt(r2), xtilde});
+  void push(std::uint32_t j, double dx_j, double dy_j, double dz_j, double r2, double xtilde_j) {
+    index.push_back(j), dx.push_back(dx_j), dy.push_back(dy_j), dz.push_back(dz_j);
+    r.push_back(std::sqrt(r2)), xtilde.push_back(xtilde_j);
   }
 };
 
@@ -39,16 +38,24 @@ struct NeighbourNumber {
   double dlnn_dlnh;   // d ln N / d ln h = -sum xtilde q w'(q) / sum xtilde w(q)
 };
 
-// N(h) and its logarithmic slope over the candidate list (Hopkins 2012 eq. 3).
+// N(h) and its logarithmic slope over the candidate list (Hopkins 2012 eq. 3). One vectorised
+// pass (the sums in SIMD lanes: the order of the additions differs from a sequential sum by
+// roundoff only); candidates beyond h are masked, their kernel evaluated at q = 0 and dropped.
 template <class K>
 NeighbourNumber neighbour_number(const NeighbourCandidates& c, double h, double xtilde_i) {
   const double h_inv = 1.0 / h;
+  const double* const r = c.r.data();
+  const double* const xtilde = c.xtilde.data();
+  const std::size_t n = c.size();
   double s = 0.0, sq = 0.0;
-  for (const Candidate& n : c.list) {
-    const double q = n.r * h_inv;
-    if (q >= 1.0) continue;
-    s += n.xtilde * K::w(q);
-    sq += n.xtilde * q * K::dw_dq(q);
+#pragma omp simd reduction(+ : s, sq)
+  for (std::size_t m = 0; m < n; ++m) {
+    const double q = r[m] * h_inv;
+    const bool inside = q < 1.0;
+    const double qk = inside ? q : 0.0;
+    const double w = K::w(qk), dw = K::dw_dq(qk);
+    s += inside ? xtilde[m] * w : 0.0;
+    sq += inside ? xtilde[m] * qk * dw : 0.0;
   }
   return {4.0 * constants::pi / 3.0 * s / xtilde_i, s > 0.0 ? -sq / s : 0.0};
 }

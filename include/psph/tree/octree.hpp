@@ -10,6 +10,7 @@
 
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
+#include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree_node.hpp"
 
 namespace psph {
@@ -45,6 +46,15 @@ class Octree {
   template <class F>
   void for_each_symmetric(const std::array<double, 3>& x, double h_i, F&& f) const;
 
+  // The leaf (node index) holding particle i (an index of the build() arrays; after
+  // relabel_in_tree_order() of the permuted ones).
+  std::uint32_t leaf_of(std::uint32_t i) const { return leaf_of_[i]; }
+  // Fills `out`, in tree order, with every particle j within `reach` of some point of node's box
+  // (Symmetric: within max(reach, h_j)). It holds the for_each_within(x, r) (for_each_symmetric(x,
+  // h_i)) neighbours of every point x of the box with r <= reach (h_i <= reach).
+  template <bool Symmetric>
+  void gather_near(std::uint32_t node, double reach, NeighbourBlock& out) const;
+
   std::size_t size() const { return order_.size(); }
   std::uint32_t max_leaf_size() const { return max_leaf_size_; }
   const Box& box() const { return box_; }
@@ -69,6 +79,14 @@ class Octree {
   template <bool Wrap>
   double box_distance2(const OctreeNode& node, const std::array<double, 3>& x,
                        double margin) const;
+  template <bool Wrap>
+  double box_distance2(const OctreeNode& node, const std::array<double, 3>& centre,
+                       const std::array<double, 3>& half, double margin) const;
+  template <bool Wrap, bool Symmetric>
+  void gather_walk(const OctreeNode& target, double reach, double margin,
+                   NeighbourBlock& out) const;
+  template <class Prune, class Leaf>
+  void traverse(Prune prune, Leaf leaf) const;
   template <bool Wrap, class NodeLimit2, class ParticleLimit2, class F>
   void walk(const std::array<double, 3>& x, double margin, NodeLimit2 node_limit2,
             ParticleLimit2 particle_limit2, F& f) const;
@@ -81,6 +99,7 @@ class Octree {
   std::vector<std::uint32_t> order_;  // tree position -> index in the build() arrays
   Vec3Field pos_;                     // positions in tree order (for cache-friendly leaf scans)
   std::vector<double> h_;             // h in tree order
+  std::vector<std::uint32_t> leaf_of_;  // particle index -> its leaf node
   std::vector<OctreeNode> nodes_;
   std::vector<OctreeCell> cells_;
   double coordinate_scale_ = 0.0;  // largest |coordinate| or box side, sets the roundoff margin
@@ -108,21 +127,28 @@ inline double Octree::box_distance2(const OctreeNode& node, const std::array<dou
   return d2;
 }
 
-// Stackless depth-first walk: a node is opened unless its box lies at or beyond node_limit2(node)
-// (squared); in leaves, particle k (tree position) is reported if r2 < particle_limit2(k).
-template <bool Wrap, class NodeLimit2, class ParticleLimit2, class F>
-void Octree::walk(const std::array<double, 3>& x, double margin, NodeLimit2 node_limit2,
-                  ParticleLimit2 particle_limit2, F& f) const {
-  // Raw pointers in locals: callbacks that write memory would otherwise force reloads.
+// The same bound from node to any point of the box centre +- half.
+template <bool Wrap>
+inline double Octree::box_distance2(const OctreeNode& node, const std::array<double, 3>& centre,
+                                    const std::array<double, 3>& half, double margin) const {
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double d = std::abs(separation<Wrap>(centre[a] - node.box_centre[a], a)) -
+                     node.box_half[a] - half[a] - margin;
+    if (d > 0.0) d2 += d * d;
+  }
+  return d2;
+}
+
+// Stackless depth-first traversal: the subtree of a node for which prune(node) holds is skipped,
+// leaf(node) is called on every other leaf.
+template <class Prune, class Leaf>
+void Octree::traverse(Prune prune, Leaf leaf) const {
   const OctreeNode* const nodes = nodes_.data();
-  const double* const px = pos_[0].data();
-  const double* const py = pos_[1].data();
-  const double* const pz = pos_[2].data();
-  const std::uint32_t* const order = order_.data();
   const auto num_nodes = static_cast<std::uint32_t>(nodes_.size());
   for (std::uint32_t i = 0; i < num_nodes;) {
     const OctreeNode& node = nodes[i];
-    if (box_distance2<Wrap>(node, x, margin) >= node_limit2(node)) {
+    if (prune(node)) {
       i = node.next;
       continue;
     }
@@ -130,15 +156,32 @@ void Octree::walk(const std::array<double, 3>& x, double margin, NodeLimit2 node
       ++i;
       continue;
     }
-    for (std::uint32_t k = node.begin; k < node.end; ++k) {
-      const double dx = separation<Wrap>(x[0] - px[k], 0);
-      const double dy = separation<Wrap>(x[1] - py[k], 1);
-      const double dz = separation<Wrap>(x[2] - pz[k], 2);
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < particle_limit2(k)) f(order[k], dx, dy, dz, r2);
-    }
+    leaf(node);
     i = node.next;
   }
+}
+
+// A node is opened unless its box lies at or beyond node_limit2(node) (squared); in leaves,
+// particle k (tree position) is reported if r2 < particle_limit2(k).
+template <bool Wrap, class NodeLimit2, class ParticleLimit2, class F>
+void Octree::walk(const std::array<double, 3>& x, double margin, NodeLimit2 node_limit2,
+                  ParticleLimit2 particle_limit2, F& f) const {
+  // Raw pointers in locals: callbacks that write memory would otherwise force reloads.
+  const double* const px = pos_[0].data();
+  const double* const py = pos_[1].data();
+  const double* const pz = pos_[2].data();
+  const std::uint32_t* const order = order_.data();
+  traverse(
+      [&](const OctreeNode& node) { return box_distance2<Wrap>(node, x, margin) >= node_limit2(node); },
+      [&](const OctreeNode& node) {
+        for (std::uint32_t k = node.begin; k < node.end; ++k) {
+          const double dx = separation<Wrap>(x[0] - px[k], 0);
+          const double dy = separation<Wrap>(x[1] - py[k], 1);
+          const double dz = separation<Wrap>(x[2] - pz[k], 2);
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < particle_limit2(k)) f(order[k], dx, dy, dz, r2);
+        }
+      });
 }
 
 // Walks with minimum images only if the ball of radius reach around x crosses a periodic face.
