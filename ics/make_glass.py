@@ -114,7 +114,7 @@ def settle_params(spec, ic, out):
             "TimeMax": repr(spec.cycle_time), "TimeBetSnapshot": 0.0, "PeriodicBoundariesOn": 1,
             "BoxSize": 1.0, "SphFormulation": "density-entropy", "KernelType": spec.kernel,
             "DesNumNgb": repr(float(spec.num_ngb)), "GammaAdiabatic": repr(GAMMA),
-            "CourantFac": 0.3, "IndividualTimesteps": 0, "ArtViscScheme": "constant",
+            "CourantFac": 0.15, "IndividualTimesteps": 0, "ArtViscScheme": "constant",
             "ArtBulkViscConst": 1.0}
 
 

@@ -145,7 +145,7 @@ CourantStep courant_timestep(const Particles& p, std::span<const std::uint32_t> 
   CourantStep best{std::numeric_limits<double>::infinity(), 0};
   for (const std::uint32_t i : active) {
     if (!(p.vsig_max[i] > 0.0)) continue;
-    const double dt = courant_fac * p.h[i] / p.vsig_max[i];
+    const double dt = courant_dt(courant_fac, p.h[i], p.vsig_max[i]);
     if (dt < best.dt) best = {dt, i};
   }
   return best;

@@ -32,8 +32,9 @@ void append_run_control(std::vector<Spec>& t) {
                .presence = default_value("0"), .min = at_least(0.0),
                .doc = "The run stops with an error if a particle needs a timestep below this."});
   t.push_back({.name = "CourantFac", .type = Type::real, .unit = "",
-               .presence = default_value("0.15"), .min = above(0.0), .max = at_most(1.0),
-               .doc = "Courant factor of the signal-velocity timestep criterion."});
+               .presence = default_value("0.075"), .min = above(0.0), .max = at_most(1.0),
+               .doc = "Courant factor C of the signal-velocity criterion dt = 2 C h / v_sig (h the "
+                      "kernel support radius): GADGET-2's CourantFac, SWIFT's CFL_condition."});
 }
 
 void append_box_and_units(std::vector<Spec>& t) {

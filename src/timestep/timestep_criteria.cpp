@@ -9,7 +9,7 @@ namespace psph {
 
 double particle_timestep(const Particles& p, std::uint32_t i, const TimestepConfig& c) {
   const double h = p.h[i];
-  const CourantStep courant{c.courant_fac * h / p.vsig_max[i], i};  // vsig_max >= c_i > 0
+  const CourantStep courant{courant_dt(c.courant_fac, h, p.vsig_max[i]), i};  // vsig_max >= c_i > 0
   const double a = std::hypot(p.acc[0][i], p.acc[1][i], p.acc[2][i]);
   // Springel (2005) eq. 34 with eps -> h: dt = sqrt(2 eta eps / |a|).
   const double dt_acc =

@@ -15,7 +15,7 @@ notes there); strict, so that meeting it shows up as a failure to remove the mar
 The radius tests run in the ci configuration of params/sedov_ci.param: the energy shared by
 kernel weight (InjectionShape kernel, allowed by the issue, same 64 particles; see
 KERNEL_INJECTION), Morris & Monaghan viscosity with alpha_max = 1.5 and no Balsara switch, and
-CourantFac 0.1 (see CI_CONFIGURATION). The top hat of params/sedov.param (the paper's setup) and
+CourantFac 0.05 (see CI_CONFIGURATION). The top hat of params/sedov.param (the paper's setup) and
 the kernel injection with its default viscosity are measured and reported alongside.
 """
 
@@ -135,14 +135,14 @@ KERNEL_INJECTION = {"InjectionShape": "kernel"}
 TOP_HAT = {}
 
 # The ci configuration (params/sedov_ci.param): kernel injection, Morris & Monaghan (1997)
-# viscosity with alpha_max = 1.5 and without the Balsara (1989) switch, CourantFac 0.1.
+# viscosity with alpha_max = 1.5 and without the Balsara (1989) switch, CourantFac 0.05.
 # Why (measured; docs/sedov.md): with the paper's viscosity (alpha_max = 1, Balsara on) the runs
 # keep 4.5%, 13%, 11% of E (density-entropy, pressure-energy, pressure-entropy) as particle
 # velocity noise about the mean radial flow, which never becomes heat: the interior lacks
 # pressure and the shell peaks at -5.6%, -6.8%, -5.4%. The Balsara factor |div v| / (|div v| +
 # |curl v|) lowers the viscosity exactly on that noise (its curl), and alpha_max = 1.5 damps it
 # faster: noise 2.9%, 6.2%, 5.2% of E, E_kin/E 0.279, 0.298, 0.308 (Sedov: 0.283), radius -3.4%,
-# -3.6%, -3.9%. CourantFac 0.1 keeps density-entropy's |dE/E| at 6.3e-4 (1.3e-3 at 0.15).
+# -3.6%, -3.9%. CourantFac 0.05 keeps density-entropy's |dE/E| at 6.3e-4 (1.3e-3 at 0.075).
 CI_CONFIGURATION = {"param_file": "sedov_ci"}
 
 # Why the radius misses 5% with the paper's viscosity (alpha_max = 1, Balsara on; measured,
@@ -220,22 +220,22 @@ def test_energy_with_adaptive_steps_and_limiter(sedov_run, formulation, injectio
 
 
 # With a global step the only energy error is the O(dt^2) truncation of the KDK leapfrog.
-# Measured at this size, dE/E (steps to 20 Myr) at CourantFac 0.15, 0.075, 0.0375, 0.01875,
-# 0.009375 (each half the one before):
+# Measured at this size, dE/E (steps to 20 Myr) at CourantFac 0.075, 0.0375, 0.01875, 0.009375,
+# 0.0046875 (each half the one before; dt = 2 C h / v_sig):
 #   density-entropy   2.1e-4 (64),  4.8e-5 (128), 1.1e-5 (256), 2.8e-6 (512),   6.9e-7 (1024)
 #   pressure-energy  -4.2e-4 (95), -1.3e-4 (191), -3.5e-5 (381), -9.4e-6 (760), -2.4e-6 (1519)
 #   pressure-entropy  1.6e-5 (92),  2.1e-6 (185),  1.5e-7 (368), -1.2e-7 (734), -4.3e-8 (1469)
 # Density-entropy and pressure-energy fall 3.3-4.4x per halving: second order. Pressure-entropy
 # is smaller but not monotonic (a negative error made in the first 2 Myr and a later positive
-# one cancel in part; -9.0e-6 at CourantFac 0.025, -2.3e-6 at 0.0125). Steps are powers of two of
+# one cancel in part; -9.0e-6 at CourantFac 0.0125, -2.3e-6 at 0.00625). Steps are powers of two of
 # the output interval, so only a factor 2 in CourantFac halves every step; in between, the early
 # steps, where the pressure formulations make most of their error, can stay the same
-# (pressure-energy at 0.0125: -6.8e-6). Density-entropy and pressure-energy run at the first
-# CourantFac of the series that is 3.5x below 1e-5 (0.01875, 0.009375); pressure-entropy, not
-# monotonic between the halvings, at density-entropy's 0.01875 (1.2e-7 there, 2.3e-6 at 0.0125).
+# (pressure-energy at 0.00625: -6.8e-6). Density-entropy and pressure-energy run at the first
+# CourantFac of the series that is 3.5x below 1e-5 (0.009375, 0.0046875); pressure-entropy, not
+# monotonic between the halvings, at density-entropy's 0.009375 (1.2e-7 there, 2.3e-6 at 0.00625).
 # ~2800 steps of 32^3 particles in all, every particle active: ~4-5 min on one core.
-GLOBAL_COURANT = {"density-entropy": 0.01875, "pressure-energy": 0.009375,
-                  "pressure-entropy": 0.01875}
+GLOBAL_COURANT = {"density-entropy": 0.009375, "pressure-energy": 0.0046875,
+                  "pressure-entropy": 0.009375}
 
 
 @pytest.mark.parametrize("formulation", SCHEMES)
@@ -251,7 +251,7 @@ def test_global_step_error_is_second_order(sedov_run):
     # than the leapfrog's truncation. 3 allows for the O(dt^3) remainder and the power-of-two
     # rounding of the steps.
     coarse = sedov_run("density-entropy", IndividualTimesteps=0).energy
-    fine = sedov_run("density-entropy", IndividualTimesteps=0, CourantFac=0.075).energy
+    fine = sedov_run("density-entropy", IndividualTimesteps=0, CourantFac=0.0375).energy
     assert abs(coarse) / abs(fine) >= 3.0, f"dE/E {coarse:.2e} -> {fine:.2e}"
 
 

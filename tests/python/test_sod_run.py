@@ -1,6 +1,6 @@
 """Sod shock tube end to end (Hopkins 2012 §4.1; issue 3): psph on the 62,208-particle tube
 (ics/make_sod.py --size paper --num-ngb 48 --kernel-consistent-u, params/sod.param: BCC lattices,
-cubic spline, 48 neighbours, CourantFac 0.1), compared with the exact Riemann solution at t = 0.2.
+cubic spline, 48 neighbours, CourantFac 0.05), compared with the exact Riemann solution at t = 0.2.
 About a minute per run on two cores; four runs.
 
 Thresholds are the issue's, at the issue's resolution: per-particle L1 errors of (rho, v_x, P)

@@ -66,7 +66,7 @@ TEST(HydroLeapfrog, TimestepBelowMinimumNamesTheParticle) {
   p.vsig_max[2] = 1e6;  // ID 3
   const CourantStep step = courant_timestep(p, all_indices(p), 0.15);
   EXPECT_EQ(step.particle, 2u);
-  EXPECT_DOUBLE_EQ(step.dt, 0.15 * 0.1 / 1e6);
+  EXPECT_DOUBLE_EQ(step.dt, 2.0 * 0.15 * 0.1 / 1e6);  // 2 C h / v_sig
   EXPECT_DOUBLE_EQ(limit_timestep(step, 1e-9, 0.0, p), 1e-9);
   try {
     limit_timestep(step, 1.0, 1e-6, p);

@@ -137,7 +137,7 @@ TEST(Parse, RequiredOnlyGivesEveryDefault) {
   EXPECT_EQ(p.text("KernelType"), "cubic-spline");
   EXPECT_TRUE(p.flag("PeriodicBoundariesOn"));
   EXPECT_FALSE(p.flag("OutputAccelerations"));
-  EXPECT_EQ(p.real("CourantFac"), 0.15);
+  EXPECT_EQ(p.real("CourantFac"), 0.075);
   EXPECT_EQ(p.real("GammaAdiabatic"), 5.0 / 3.0);  // 1.6666666666666667 is the double nearest 5/3
   EXPECT_TRUE(p.given("TimeMax"));
   EXPECT_FALSE(p.given("TimeBegin"));

@@ -54,7 +54,7 @@ struct HydroConfig {
   double gamma = 5.0 / 3.0;          // GammaAdiabatic
   ViscosityConfig viscosity;
   ConductionConfig conduction;
-  double courant_fac = 0.15;  // CourantFac: dt = courant_fac * h / v_sig (h = support radius)
+  double courant_fac = 0.075;  // CourantFac: dt = 2 courant_fac h / v_sig (h = support radius)
 };
 
 ThermalVariable evolved_variable(SphFormulation f);

@@ -51,8 +51,13 @@ void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, std::span
 // relaxes to alpha_min on the decay time tau = ArtViscDecayTime h / c wherever the flow is smooth.
 void initialize_alpha(Particles& p, const ViscosityConfig& visc);
 
-// Courant step dt_i = courant_fac h_i / vsig_max_i, with h_i the kernel support radius (GADGET's
-// Hsml; GADGET-2 uses 2 courant_fac h / v_sig, so this is the more cautious half of it).
+// Courant step dt_i = 2 courant_fac h_i / vsig_max_i, with h_i the kernel support radius
+// (GADGET-2's Hsml) and vsig_max_i = max_j (c_i + c_j - 3 w_ij): the convention of GADGET-2 and
+// SWIFT (2 C_CFL gamma_K h / v_sig with gamma_K h the support radius), so that their
+// CourantFac / CFL_condition gives the same step here.
+inline double courant_dt(double courant_fac, double h, double vsig_max) {
+  return 2.0 * courant_fac * h / vsig_max;
+}
 struct CourantStep {
   double dt;               // min over the active particles (infinity if none)
   std::uint32_t particle;  // index where the minimum is attained

@@ -6,7 +6,7 @@ namespace psph {
 
 struct TimestepConfig {
   bool individual = true;   // IndividualTimesteps; false: every particle in the smallest bin
-  double courant_fac = 0.15;  // CourantFac: dt = courant_fac * h / v_sig (h = support radius)
+  double courant_fac = 0.075;  // CourantFac: dt = 2 courant_fac h / v_sig (h = support radius)
   double accuracy = 0.025;    // ErrTolIntAccuracy eta of dt = sqrt(2 eta h / |a|)
   double max_dt = 1.0;        // MaxSizeTimestep
   double min_dt = 0.0;        // MinSizeTimestep: a smaller step stops the run

@@ -7,7 +7,7 @@
 
 namespace psph {
 
-// dt_i = min(C h_i / v_sig,i, sqrt(2 eta h_i / |a_i|), MaxSizeTimestep): the Courant condition
+// dt_i = min(2 C h_i / v_sig,i, sqrt(2 eta h_i / |a_i|), MaxSizeTimestep): the Courant condition
 // on the largest signal velocity with any neighbour and the acceleration criterion of GADGET-2
 // with the kernel support radius in place of the softening (Springel 2005, §5, eq. 34). Throws
 // RunError naming the particle if dt_i < MinSizeTimestep.

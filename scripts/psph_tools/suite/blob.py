@@ -50,7 +50,7 @@ def blob_params(setup, size, formulation):
             "TimeBetSnapshot": SNAPSHOT_INTERVAL * setup.tau_kh, "PeriodicBoundariesOn": 1,
             "SphFormulation": formulation, "SmoothingLengthWeight": "number",
             "KernelType": "cubic-spline", "DesNumNgb": 32, "GammaAdiabatic": setup.gamma,
-            "CourantFac": 0.15}
+            "CourantFac": 0.075}
 
 
 def surviving_series(result, setup):

@@ -79,7 +79,7 @@ def kh_params(setup, size, variant, formulation):
     return {**restarts, "TimeBegin": 0.0, "TimeMax": end * setup.tau_kh,
             "TimeBetSnapshot": SNAPSHOT_INTERVAL[size] * setup.tau_kh, "PeriodicBoundariesOn": 1,
             "SphFormulation": formulation, "SmoothingLengthWeight": "number", "KernelType": kernel,
-            "DesNumNgb": ngb, "GammaAdiabatic": setup.gamma, "CourantFac": 0.15}
+            "DesNumNgb": ngb, "GammaAdiabatic": setup.gamma, "CourantFac": 0.075}
 
 
 def kh_ic_writer(setup, num_ngb, formulation):
