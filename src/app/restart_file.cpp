@@ -326,11 +326,23 @@ DomainState read_domain(const h5::Location& root, std::size_t owned, int ranks) 
   return d;
 }
 
+void write_tree_build(const h5::Location& root, const Vec3Field& pos, std::size_t begin,
+                      std::size_t end) {
+  const h5::Group group = h5::create_group(root, "Tree");
+  const h5::Location at{group.get(), root.file, root.child("Tree")};
+  for (int a = 0; a < 3; ++a) {
+    const std::span<const double> rows(pos[a]);
+    h5::write_dataset(at, fmt::format("PosAtBuild.{}", "xyz"[a]),
+                      rows.empty() ? rows : rows.subspan(begin, end - begin), 1);
+  }
+}
+
 }  // namespace
 
 void write_restart_file(const std::filesystem::path& path, const RestartHeader& header,
                         const RestartRun& run, const Particles& p, const ParticleSteps& steps,
-                        std::size_t begin, std::size_t end, const DomainState& domain) {
+                        std::size_t begin, std::size_t end, const DomainState& domain,
+                        const Vec3Field& tree_build) {
   const h5::QuietErrors quiet;
   h5::File handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   if (!handle.valid()) throw RunError(path.string() + ": cannot create file" + h5::error_detail());
@@ -343,6 +355,7 @@ void write_restart_file(const std::filesystem::path& path, const RestartHeader& 
   write_particles(root, "Ghosts", p, end, ghosts_end);
   write_steps(root, "GhostSteps", steps, end, ghosts_end);
   write_domain(root, domain);
+  write_tree_build(root, tree_build, begin, ghosts_end);
   if (!handle.close()) throw RunError(path.string() + ": closing failed" + h5::error_detail());
   sync_to_disk(path);
 }
@@ -393,6 +406,18 @@ DomainState RestartFileReader::read_local(Particles& p, ParticleSteps& steps) co
   read_particles(root, "Ghosts", p, n, domain.halo.ghosts);
   read_steps(root, "GhostSteps", steps, n, domain.halo.ghosts);
   return domain;
+}
+
+Vec3Field RestartFileReader::read_tree_build(std::size_t rows) const {
+  const h5::QuietErrors quiet;
+  const h5::Location root{handle_.get(), file_, "/"};
+  const h5::Group group = h5::open_group(root, "Tree");
+  const h5::Location at{group.get(), file_, root.child("Tree")};
+  const std::size_t saved = h5::rows_of(at, "PosAtBuild.x") == 0 ? 0 : rows;
+  Vec3Field pos;
+  for (int a = 0; a < 3; ++a)
+    pos[a] = read_column<double>(at, fmt::format("PosAtBuild.{}", "xyz"[a]), saved);
+  return pos;
 }
 
 }  // namespace psph

@@ -26,22 +26,37 @@ Simulation::Simulation(const RunSetup& setup, RestartSet set, Domain& domain)
   stepper_.restore(Timeline(r.segment_begin, r.segment_end), r.now, std::move(set.steps));
   continued_ = true;
   last_restart_step_ = step_;
-  restore_domain(std::move(set.domain));
+  restore_domain(std::move(set.domain), set.tree_build);
   continue_log();
 }
 
-// On the set's rank count: the saved ghosts and halo, and the tree over them, which at a segment
-// start start_steps() reads (elsewhere every step builds its own); the last step built it from
-// the same arrays, so it is the same tree. On another rank count: a new decomposition and halo
-// as at start-up (the ghosts are whole copies of their owners' records either way).
-void Simulation::restore_domain(std::optional<DomainState> saved) {
+// On the set's rank count: the saved ghosts and halo, and the tree over them as the run had it
+// (restore_tree). On another rank count: a new decomposition and halo as at start-up (the
+// ghosts are whole copies of their owners' records either way).
+void Simulation::restore_domain(std::optional<DomainState> saved, const Vec3Field& tree_build) {
   if (!saved) {
     distribute();
     rebuild_neighbourhood(true);
     return;
   }
   domain_.restore(std::move(*saved), p_, setup_.box);
-  timers_.time("tree", [&] { tree_.build(p_.pos, p_.h, p_.mass, setup_.box); });
+  timers_.time("tree", [&] { restore_tree(tree_build); });
+}
+
+// The run's tree was built at some earlier step and refitted since; a build depends only on the
+// positions (which particles each node holds, their order) and a refit only on the current
+// arrays, so building from the saved build positions and refitting to the current ones gives
+// that tree bit for bit, and with it the order of every neighbour sum. Without saved positions
+// (a file written without them) the tree is built anew.
+void Simulation::restore_tree(const Vec3Field& build_pos) {
+  if (build_pos[0].size() != p_.size()) {
+    build_tree();
+    return;
+  }
+  tree_.build(build_pos, p_.h, p_.mass, setup_.box);
+  tree_build_pos_ = build_pos;
+  tree_spread_at_build_ = tree_.leaf_spread();
+  tree_.refit(p_.pos, p_.h, p_.mass);
 }
 
 void Simulation::continue_log() {
@@ -116,7 +131,7 @@ void Simulation::write_restart_set() {
     });
     domain_.collectively([&] {
       write_restart_file(restart_file_name(new_restart_dir(out), domain_.rank()), header, run, p_,
-                         stepper_.steps(), 0, domain_.owned(), domain);
+                         stepper_.steps(), 0, domain_.owned(), domain, tree_build_pos_);
     });
     domain_.collectively([&] {
       if (domain_.is_root()) commit_restart_set(out);

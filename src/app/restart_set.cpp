@@ -144,7 +144,9 @@ RestartSet read_restart_set(const fs::path& dir) {
 RestartSet read_restart_set(const fs::path& dir, int rank, int ranks) {
   RestartSet set = read_headers(dir);
   if (set.header.num_ranks != ranks) return read_restart_set(dir);
-  set.domain = RestartFileReader(restart_file_name(dir, rank)).read_local(set.particles, set.steps);
+  const RestartFileReader file(restart_file_name(dir, rank));
+  set.domain = file.read_local(set.particles, set.steps);
+  set.tree_build = file.read_tree_build(set.particles.size());
   return set;
 }
 

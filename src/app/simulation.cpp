@@ -19,9 +19,11 @@
 namespace psph {
 
 namespace {
-// Particle arrays are re-sorted into tree order every this many steps (locality only: the tree
-// is rebuilt every step and is exact whatever the order).
-constexpr long reorder_interval = 16;
+// The tree is refitted to the drifted particles every step and rebuilt from scratch (with the
+// owned particles re-sorted into its order) once the leaves' boxes have grown by this factor
+// since the last build (Octree::leaf_spread): refits keep every query exact, only slower as
+// the boxes of the leaves overlap.
+constexpr double tree_rebuild_spread = 1.25;
 
 // TimeBegin + n TimeBetSnapshot for the next snapshot number n; if a restart changed
 // TimeBetSnapshot so that this is not after now, the first time of that form after now.
@@ -83,6 +85,31 @@ void Simulation::sort_owned_in_tree_order() {
   p_.permute(tree_.order());
   stepper_.permute(tree_.order());
   tree_.relabel_in_tree_order();
+  record_tree_build();
+}
+
+// The octree over owned particles and ghosts, from scratch at their current positions.
+void Simulation::build_tree() {
+  tree_.build(p_.pos, p_.h, p_.mass, setup_.box);
+  record_tree_build();
+}
+
+// What a refitted tree depends on besides the current particles: the positions it was built
+// from (saved in restart sets, so that a continued run refits the same tree) and its spread then.
+void Simulation::record_tree_build() {
+  tree_build_pos_ = p_.pos;
+  tree_spread_at_build_ = tree_.leaf_spread();
+}
+
+// After the drift: the tree refitted to the particles' new positions and h; true on every rank
+// if on some rank its leaves have spread so far since the build that a rebuild pays.
+bool Simulation::refit_tree() {
+  double spread = 0.0;
+  timers_.time("tree", [&] {
+    tree_.refit(p_.pos, p_.h, p_.mass);
+    spread = tree_.leaf_spread() / std::max(tree_spread_at_build_, 1e-300);
+  });
+  return domain_.max(spread) > tree_rebuild_spread;
 }
 
 // Ghosts of the current positions and h, then the tree over owned particles and ghosts.
@@ -92,22 +119,20 @@ void Simulation::rebuild_neighbourhood(bool reorder) {
   });
   timers_.time("halo", [&] { domain_.build_halo(p_, stepper_.steps_to_move(), setup_.box); });
   if (reorder && domain_.ghosts() == 0) return;
-  timers_.time("tree", [&] { tree_.build(p_.pos, p_.h, p_.mass, setup_.box); });
+  timers_.time("tree", [&] { build_tree(); });
 }
 
 // At a step boundary: a new decomposition if the work is out of balance; a new halo after it,
 // when the owned particles are re-sorted, or once the drift has moved them beyond the halo's
-// skin; otherwise the ghosts, drifted like their owners, are kept (on one rank: the tree only).
+// skin; otherwise the ghosts, drifted like their owners, are kept, and so is the tree refitted
+// to them (on one rank: the tree only).
 void Simulation::rebalance_and_rebuild(bool reorder) {
   bool moved = false, keep = false;
   timers_.time("domain", [&] {
     moved = domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle());
     keep = !moved && !reorder && domain_.keep_halo(p_);
   });
-  if (keep) {
-    timers_.time("tree", [&] { tree_.build(p_.pos, p_.h, p_.mass, setup_.box); });
-    return;
-  }
+  if (keep) return;
   domain_.drop_ghosts(p_, stepper_.steps_to_move());
   rebuild_neighbourhood(reorder || moved);
 }
@@ -266,7 +291,7 @@ void Simulation::step() {
     domain_.collectively([&] { dt = stepper_.drift_to_next(p_, *hydro_); });
   });
   time_ = stepper_.time();
-  rebalance_and_rebuild(step_ % reorder_interval == 0);
+  rebalance_and_rebuild(refit_tree());
   const std::vector<std::uint32_t> active = stepper_.active(domain_.owned());
   compute_hydro(active);
   timers_.time("kick", [&] { stepper_.finish_steps(p_, *hydro_, active); });

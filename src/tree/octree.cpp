@@ -7,34 +7,9 @@
 #include <utility>
 
 #include "psph/tree/morton_key.hpp"
+#include "octree_summary.hpp"
 
 namespace psph {
-
-struct Octree::Summary {
-  std::array<double, 3> lo{}, hi{};  // bounding box of the particles
-  double h_max = 0.0;
-  double mass = 0.0;
-  std::array<double, 3> mass_moment{};  // sum of m x
-
-  static Summary empty() {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    return {{inf, inf, inf}, {-inf, -inf, -inf}, -inf, 0.0, {0.0, 0.0, 0.0}};
-  }
-  void add(const Summary& o) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], o.lo[a]);
-      hi[a] = std::max(hi[a], o.hi[a]);
-      mass_moment[a] += o.mass_moment[a];
-    }
-    h_max = std::max(h_max, o.h_max);
-    mass += o.mass;
-  }
-};
-
-struct Octree::BuildInput {
-  std::span<const std::uint64_t> keys;  // Morton keys in tree order
-  std::span<const double> mass;         // masses in build() order
-};
 
 namespace {
 
@@ -176,6 +151,15 @@ Octree::Summary Octree::summarise_leaf(const BuildInput& in, std::uint32_t begin
 void Octree::store_node(std::uint32_t index, const Summary& s, std::uint32_t begin,
                         std::uint32_t end, bool leaf) {
   OctreeNode& node = nodes_[index];
+  node.begin = begin;
+  node.end = end;
+  node.next = static_cast<std::uint32_t>(nodes_.size());
+  node.leaf = leaf;
+  store_summary(index, s);
+}
+
+void Octree::store_summary(std::uint32_t index, const Summary& s) {
+  OctreeNode& node = nodes_[index];
   OctreeCell& cell = cells_[index];
   for (int a = 0; a < 3; ++a) {
     node.box_centre[a] = 0.5 * (s.lo[a] + s.hi[a]);
@@ -184,10 +168,6 @@ void Octree::store_node(std::uint32_t index, const Summary& s, std::uint32_t beg
     cell.centre_of_mass[a] = s.mass > 0.0 ? s.mass_moment[a] / s.mass : node.box_centre[a];
   }
   node.h_max = s.h_max;
-  node.begin = begin;
-  node.end = end;
-  node.next = static_cast<std::uint32_t>(nodes_.size());
-  node.leaf = leaf;
   cell.mass = s.mass;
 }
 

@@ -14,6 +14,9 @@
 //               HAtBuild, PosAtBuild.{x,y,z} (a row per owned particle), SendCounts, RecvCounts
 //               (a row per rank), SendLists (the owned indices sent to rank 0, then 1, ...):
 //               the bookkeeping of domain_state.hpp, empty on one rank
+//   /Tree       PosAtBuild.{x,y,z}: the positions the octree was last built from, a row per
+//               particle (owned, then ghosts) in their array order, or no rows: the refitted
+//               tree (Octree::refit) is that build's, so a continued run rebuilds it from them
 // A run on the set's rank count continues from /Particles, /Ghosts and /Domain of its own file
 // exactly; on another rank count the /Particles of all files are decomposed anew. Every value
 // is stored in its own width, so reading gives it back bit for bit.
@@ -34,7 +37,7 @@ namespace psph {
 
 // Bumped whenever the layout or the meaning of any saved value changes; a set of another
 // version is refused.
-inline constexpr int restart_format_version = 2;  // 2: ghosts and domain state
+inline constexpr int restart_format_version = 3;  // 2: ghosts and domain state; 3: /Tree
 
 struct RestartHeader {
   int format_version = restart_format_version;
@@ -62,11 +65,13 @@ struct RestartRun {
 };
 
 // Writes header, run, the particles [begin, end) of p and steps, the ghosts
-// [end, end + domain.halo.ghosts) and the domain state to path, then syncs the file to disk.
-// Throws psph::RunError("<file>: <object>: <problem>").
+// [end, end + domain.halo.ghosts), the domain state and the tree's build positions (rows
+// [begin, end + ghosts) of tree_build, or none if it is empty) to path, then syncs the file to
+// disk. Throws psph::RunError("<file>: <object>: <problem>").
 void write_restart_file(const std::filesystem::path& path, const RestartHeader& header,
                         const RestartRun& run, const Particles& p, const ParticleSteps& steps,
-                        std::size_t begin, std::size_t end, const DomainState& domain = {});
+                        std::size_t begin, std::size_t end, const DomainState& domain = {},
+                        const Vec3Field& tree_build = {});
 
 // An open restart file whose header and run were read and checked; the particles are read on
 // demand. Every problem throws psph::InputError("<file>: <object>: <problem>"): not HDF5 or
@@ -85,6 +90,9 @@ class RestartFileReader {
   // and the domain state is returned; also InputError for a /Domain that does not fit the
   // header (lists of another rank count, indices beyond the owned particles, ...).
   DomainState read_local(Particles& p, ParticleSteps& steps) const;
+  // /Tree of the writing rank: `rows` positions per axis (its owned particles and ghosts), or
+  // empty if none were saved; InputError for any other row count.
+  Vec3Field read_tree_build(std::size_t rows) const;
 
  private:
   std::string file_;

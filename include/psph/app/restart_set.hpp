@@ -38,6 +38,7 @@ struct RestartSet {
   Particles particles;
   ParticleSteps steps;
   std::optional<DomainState> domain;  // set for one rank's own file only
+  Vec3Field tree_build;  // own file only: the octree's last build positions (empty: not saved)
 };
 
 // Reads restart.0 .. restart.<NumRanks-1> of dir. Throws psph::InputError("<file>: <problem>")

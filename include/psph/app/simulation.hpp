@@ -46,6 +46,10 @@ class Simulation {
   void initialize_thermal(ThermalVariable ic_thermal);
   void inject_energy();
   void sort_owned_in_tree_order();
+  void build_tree();
+  void record_tree_build();
+  bool refit_tree();  // true (on every rank) when the tree should be rebuilt
+  void restore_tree(const Vec3Field& build_pos);
   void rebuild_neighbourhood(bool reorder);
   void rebalance_and_rebuild(bool reorder);
   void density_phase(const std::vector<std::uint32_t>& owned, bool sub_step);
@@ -65,7 +69,7 @@ class Simulation {
   std::vector<double> work_per_particle() const;
 
   // Restart hooks (restart_hooks.cpp).
-  void restore_domain(std::optional<DomainState> saved);
+  void restore_domain(std::optional<DomainState> saved, const Vec3Field& tree_build);
   int at_step_boundary(RestartSchedule& schedule);  // the stop signal agreed by all ranks, or 0
   void report_stop(int signal) const;
   void write_restart_set();
@@ -78,6 +82,8 @@ class Simulation {
   Particles p_;  // this rank's particles at [0, domain_.owned()), then the ghosts
   HierarchicalStepper stepper_;
   Octree tree_;
+  Vec3Field tree_build_pos_;           // positions (owned, ghosts) of the tree's last build
+  double tree_spread_at_build_ = 0.0;  // its Octree::leaf_spread() then
   std::unique_ptr<HydroSolver> hydro_;
   PhaseTimers timers_;
   std::unique_ptr<ConservationLog> log_;  // root rank only

@@ -36,6 +36,16 @@ class Octree {
   void relabel_in_tree_order();
   // Recompute the per-node maximum h after h changed (positions unchanged).
   void refresh_h(std::span<const double> h);
+  // Moves the tree to new positions, h and masses of the particles it was built over (the same
+  // arrays in the same order, e.g. after a drift): every node's bounding box, largest h and mass
+  // moments are recomputed bottom-up from its particles (octree_refit.cpp), while which
+  // particles a node holds, and the cubes of cells(), stay as built. Queries stay exact; they
+  // slow down as the boxes of the nodes grow and overlap (leaf_spread). Throws std::invalid_argument if the lengths
+  // differ from the build's.
+  void refit(const Vec3Field& pos, std::span<const double> h, std::span<const double> mass);
+  // Sum over the leaves of their bounding boxes' half extents (all three axes): what refits let
+  // grow as particles of different leaves mix; a build makes it as small as the tree allows.
+  double leaf_spread() const;
 
   // Calls f(j, dx, dy, dz, r2) for every particle j with r2 = |x - x_j|^2 < radius^2,
   // (dx,dy,dz) = x - x_j under the minimum image; includes j itself when x is its position.
@@ -62,6 +72,7 @@ class Octree {
   Summary summarise_leaf(const BuildInput& in, std::uint32_t begin, std::uint32_t end) const;
   void store_node(std::uint32_t index, const Summary& s, std::uint32_t begin, std::uint32_t end,
                   bool leaf);
+  void store_summary(std::uint32_t index, const Summary& s);
   double subtree_h_max(std::uint32_t index) const;
 
   template <bool Wrap>
