@@ -129,7 +129,8 @@ void Simulation::rebuild_neighbourhood(bool reorder) {
 void Simulation::rebalance_and_rebuild(bool reorder) {
   bool moved = false, keep = false;
   timers_.time("domain", [&] {
-    moved = domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle());
+    moved = domain_.num_ranks() > 1 &&
+            domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle());
     keep = !moved && !reorder && domain_.keep_halo(p_);
   });
   if (keep) return;
@@ -300,7 +301,9 @@ void Simulation::step() {
   particle_updates_ += active_count;
   if (stepper_.segment_done()) density_phase(owned_all(), false);
   log_step(dt, std::chrono::duration<double>(clock::now() - step_start).count(), active_count);
-  // NaN/Inf or non-positive h, m, A, u stop the run naming step, particle and field.
+  // NaN/Inf or non-positive h, m, A, u stop the run naming step, particle and field: the active
+  // particles, whose non-evolved variable is brought up to date first (snapshots do all).
+  update_thermal_bookkeeping(p_, setup_.hydro, active);
   domain_.collectively([&] { check_particle_state(p_, active, step_, time_); });
   if (!stepper_.segment_done()) start_steps(active);
 }
@@ -332,7 +335,6 @@ void Simulation::write_snapshot() {
 }
 
 void Simulation::log_step(double dt, double step_wall, long long active) {
-  update_thermal_bookkeeping(p_, setup_.hydro);
   const ConservedTotals totals =
       summed_over_ranks(conserved_totals(p_, setup_.hydro, domain_.owned()), domain_);
   if (!domain_.is_root()) return;

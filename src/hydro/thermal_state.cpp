@@ -9,6 +9,7 @@
 #include "psph/core/error.hpp"
 #include "psph/hydro/anderson_mixing.hpp"
 #include "psph/hydro/conserved_totals.hpp"
+#include "psph/hydro/parallel_threshold.hpp"
 
 namespace psph {
 namespace {
@@ -63,13 +64,32 @@ int initialize_thermal_state(Particles& p, const HydroConfig& cfg,
       "(tolerance {:g} on ln u)", options.max_iterations, options.tolerance));
 }
 
-void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg) {
+namespace {
+
+// update_thermal_bookkeeping() of particle index(k) for k < n.
+template <class Index>
+void bookkeep_each(Particles& p, const HydroConfig& cfg, std::int64_t n, Index index) {
   const bool entropy_evolved = evolved_variable(cfg.formulation) == ThermalVariable::entropy;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::size_t i = index(k);
     const double u = consistent_internal_energy(p, i, cfg.gamma);
     if (entropy_evolved) p.internal_energy[i] = u;
     else p.entropy[i] = p.pressure[i] * std::pow(p.weight[i] / (p.y[i] * p.mass[i]), cfg.gamma);
   }
+}
+
+}  // namespace
+
+void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg) {
+  bookkeep_each(p, cfg, static_cast<std::int64_t>(p.size()),
+                [](std::int64_t k) { return static_cast<std::size_t>(k); });
+}
+
+void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg,
+                                std::span<const std::uint32_t> which) {
+  bookkeep_each(p, cfg, static_cast<std::int64_t>(which.size()),
+                [which](std::int64_t k) { return static_cast<std::size_t>(which[k]); });
 }
 
 }  // namespace psph

@@ -43,5 +43,8 @@ void require_positive_internal_energy(const Particles& p, std::size_t owned = SI
 // density() at a synchronisation point, e.g. before writing a snapshot): entropy formulations
 // set internal_energy = P dV / ((gamma - 1) m); pressure-energy sets entropy = P (dV / m)^gamma.
 void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg);
+// The same for the particles `which` only (those whose state a step checks).
+void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg,
+                                std::span<const std::uint32_t> which);
 
 }  // namespace psph
