@@ -300,12 +300,14 @@ void Simulation::step() {
   const long long active_count = domain_.sum(static_cast<long long>(active.size()));
   particle_updates_ += active_count;
   if (stepper_.segment_done()) density_phase(owned_all(), false);
-  log_step(dt, std::chrono::duration<double>(clock::now() - step_start).count(), active_count);
+  log_step(dt);
   // NaN/Inf or non-positive h, m, A, u stop the run naming step, particle and field: the active
   // particles, whose non-evolved variable is brought up to date first (snapshots do all).
   update_thermal_bookkeeping(p_, setup_.hydro, active);
   domain_.collectively([&] { check_particle_state(p_, active, step_, time_); });
   if (!stepper_.segment_done()) start_steps(active);
+  print_progress(dt, std::chrono::duration<double>(clock::now() - step_start).count(),
+                 active_count);
 }
 
 // One collective write of every rank's particles, in ParticleIDs order (io/snapshot_writer.hpp).
@@ -334,15 +336,19 @@ void Simulation::write_snapshot() {
   next_snapshot_time_ = next_output_time(setup_, snapshot_number_, time_);
 }
 
-void Simulation::log_step(double dt, double step_wall, long long active) {
+void Simulation::log_step(double dt) {
   const ConservedTotals totals =
       summed_over_ranks(conserved_totals(p_, setup_.hydro, domain_.owned()), domain_);
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
   log_->append(step_, time_, dt, totals);
-  if (step_ > 0)
-    fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
-               active, step_wall);
+}
+
+// The progress line of a step; its wall time is the whole step, the new steps included.
+void Simulation::print_progress(double dt, double step_wall, long long active) const {
+  if (!domain_.is_root()) return;
+  fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
+             active, step_wall);
   std::fflush(stdout);
 }
 
@@ -383,7 +389,7 @@ RunEnd Simulation::run(RestartSchedule& schedule) {
   const long long updates_before = particle_updates_;
   if (!continued_) {
     write_snapshot();
-    log_step(0.0, 0.0, 0);
+    log_step(0.0);
   }
   RunEnd end = RunEnd::finished;
   while (!finished()) {

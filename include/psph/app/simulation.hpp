@@ -60,7 +60,8 @@ class Simulation {
   void compute_hydro(const std::vector<std::uint32_t>& active);
   void start_steps(const std::vector<std::uint32_t>& active);
   void write_snapshot();
-  void log_step(double dt, double step_wall, long long active);
+  void log_step(double dt);
+  void print_progress(double dt, double step_wall, long long active) const;
   bool finished() const;  // at TimeMax, every particle synchronised
   void print_summary(double wall, long steps, long long updates) const;
   void print_domain_summary(const DomainCounters& c, long steps) const;
