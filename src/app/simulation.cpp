@@ -20,10 +20,17 @@ namespace psph {
 
 namespace {
 // The tree is refitted to the drifted particles every step and rebuilt from scratch (with the
-// owned particles re-sorted into its order) once the leaves' boxes have grown by this factor
-// since the last build (Octree::leaf_spread): refits keep every query exact, only slower as
-// the boxes of the leaves overlap.
-constexpr double tree_rebuild_spread = 1.25;
+// owned particles re-sorted into its order) once the leaves' boxes have grown too much since the
+// last build (Octree::leaf_spread): refits keep every query exact, only slower as the leaves'
+// boxes overlap. A walk visits the leaves whose box widened by h holds the query point: with
+// leaves of 64 particles (half extent ~2 spacings) and h of 32-64 neighbours (~2-2.5 spacings),
+// a spread grown by a fraction g makes the walks ~1.5 g dearer. A rebuild costs ~5% of a step
+// with every particle active (Sedov, 250,047 particles: 0.44 s against 7.9 s), so for a step
+// with a fraction f of the particles active it pays once 1.5 g f > 0.05: g > 0.03 / f, and
+// never later than g = 0.25.
+double rebuild_spread(double active_fraction) {
+  return 1.0 + std::min(0.25, 0.03 / std::max(active_fraction, 1e-300));
+}
 
 // TimeBegin + n TimeBetSnapshot for the next snapshot number n; if a restart changed
 // TimeBetSnapshot so that this is not after now, the first time of that form after now.
@@ -102,14 +109,17 @@ void Simulation::record_tree_build() {
 }
 
 // After the drift: the tree refitted to the particles' new positions and h; true on every rank
-// if on some rank its leaves have spread so far since the build that a rebuild pays.
+// if on some rank its leaves have spread so far since the build that a rebuild pays for the
+// step's active particles (rebuild_spread).
 bool Simulation::refit_tree() {
   double spread = 0.0;
   timers_.time("tree", [&] {
     tree_.refit(p_.pos, p_.h, p_.mass);
     spread = tree_.leaf_spread() / std::max(tree_spread_at_build_, 1e-300);
   });
-  return domain_.max(spread) > tree_rebuild_spread;
+  const double active = domain_.sum(static_cast<double>(stepper_.active(domain_.owned()).size()));
+  const double fraction = active / static_cast<double>(std::max<std::size_t>(total_particles_, 1));
+  return domain_.max(spread) > rebuild_spread(fraction);
 }
 
 // Ghosts of the current positions and h, then the tree over owned particles and ghosts.
