@@ -20,9 +20,18 @@
 namespace psph {
 
 namespace {
-// Particle arrays are re-sorted into tree order every this many steps (locality only: the tree
-// is rebuilt every step and is exact whatever the order).
-constexpr long reorder_interval = 16;
+// The tree is refitted to the drifted particles every step and rebuilt from scratch (with the
+// owned particles re-sorted into its order) once the leaves' boxes have grown too much since the
+// last build (Octree::leaf_spread): refits keep every query exact, only slower as the leaves'
+// boxes overlap. A walk visits the leaves whose box widened by h holds the query point: with
+// leaves of 64 particles (half extent ~2 spacings) and h of 32-64 neighbours (~2-2.5 spacings),
+// a spread grown by a fraction g makes the walks ~1.5 g dearer. A rebuild costs ~5% of a step
+// with every particle active (Sedov, 250,047 particles: 0.44 s against 7.9 s), so for a step
+// with a fraction f of the particles active it pays once 1.5 g f > 0.05: g > 0.03 / f, and
+// never later than g = 0.25.
+double rebuild_spread(double active_fraction) {
+  return 1.0 + std::min(0.25, 0.03 / std::max(active_fraction, 1e-300));
+}
 
 // TimeBegin + n TimeBetSnapshot for the next snapshot number n; if a restart changed
 // TimeBetSnapshot so that this is not after now, the first time of that form after now.
@@ -86,6 +95,34 @@ void Simulation::sort_owned_in_tree_order() {
   p_.permute(tree_.order());
   stepper_.permute(tree_.order());
   tree_.relabel_in_tree_order();
+  record_tree_build();
+}
+
+// The octree over owned particles and ghosts, from scratch at their current positions.
+void Simulation::build_tree() {
+  tree_.build(p_.pos, p_.h, p_.mass, setup_.box);
+  record_tree_build();
+}
+
+// What a refitted tree depends on besides the current particles: the positions it was built
+// from (saved in restart sets, so that a continued run refits the same tree) and its spread then.
+void Simulation::record_tree_build() {
+  tree_build_pos_ = p_.pos;
+  tree_spread_at_build_ = tree_.leaf_spread();
+}
+
+// After the drift: the tree refitted to the particles' new positions and h; true on every rank
+// if on some rank its leaves have spread so far since the build that a rebuild pays for the
+// step's active particles (rebuild_spread).
+bool Simulation::refit_tree() {
+  double spread = 0.0;
+  timers_.time("tree", [&] {
+    tree_.refit(p_.pos, p_.h, p_.mass);
+    spread = tree_.leaf_spread() / std::max(tree_spread_at_build_, 1e-300);
+  });
+  const double active = domain_.sum(static_cast<double>(stepper_.active(domain_.owned()).size()));
+  const double fraction = active / static_cast<double>(std::max<std::size_t>(total_particles_, 1));
+  return domain_.max(spread) > rebuild_spread(fraction);
 }
 
 // Ghosts of the current positions and h, then the tree over owned particles and ghosts.
@@ -95,22 +132,21 @@ void Simulation::rebuild_neighbourhood(bool reorder) {
   });
   timers_.time("halo", [&] { domain_.build_halo(p_, stepper_.steps_to_move(), setup_.box); });
   if (reorder && domain_.ghosts() == 0) return;
-  timers_.time("tree", [&] { tree_.build(p_.pos, p_.h, p_.mass, setup_.box); });
+  timers_.time("tree", [&] { build_tree(); });
 }
 
 // At a step boundary: a new decomposition if the work is out of balance; a new halo after it,
 // when the owned particles are re-sorted, or once the drift has moved them beyond the halo's
-// skin; otherwise the ghosts, drifted like their owners, are kept (on one rank: the tree only).
+// skin; otherwise the ghosts, drifted like their owners, are kept, and so is the tree refitted
+// to them (on one rank: the tree only).
 void Simulation::rebalance_and_rebuild(bool reorder) {
   bool moved = false, keep = false;
   timers_.time("domain", [&] {
-    moved = domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle());
+    moved = domain_.num_ranks() > 1 &&
+            domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle());
     keep = !moved && !reorder && domain_.keep_halo(p_);
   });
-  if (keep) {
-    timers_.time("tree", [&] { tree_.build(p_.pos, p_.h, p_.mass, setup_.box); });
-    return;
-  }
+  if (keep) return;
   domain_.drop_ghosts(p_, stepper_.steps_to_move());
   rebuild_neighbourhood(reorder || moved);
 }
@@ -283,7 +319,7 @@ void Simulation::step() {
     domain_.collectively([&] { dt = stepper_.drift_to_next(p_, *hydro_); });
   });
   time_ = stepper_.time();
-  rebalance_and_rebuild(step_ % reorder_interval == 0);
+  rebalance_and_rebuild(refit_tree());
   const std::vector<std::uint32_t> active = stepper_.active(domain_.owned());
   compute_hydro(active);
   timers_.time("kick", [&] { kicks([&] { stepper_.finish_steps(p_, *hydro_, active); }); });
@@ -291,10 +327,14 @@ void Simulation::step() {
   const long long active_count = domain_.sum(static_cast<long long>(active.size()));
   particle_updates_ += active_count;
   if (stepper_.segment_done()) density_phase(owned_all(), false);
-  log_step(dt, std::chrono::duration<double>(clock::now() - step_start).count(), active_count);
-  // NaN/Inf or non-positive h, m, A, u stop the run naming step, particle and field.
+  log_step(dt);
+  // NaN/Inf or non-positive h, m, A, u stop the run naming step, particle and field: the active
+  // particles, whose non-evolved variable is brought up to date first (snapshots do all).
+  update_thermal_bookkeeping(p_, setup_.hydro, active);
   domain_.collectively([&] { check_particle_state(p_, active, step_, time_); });
   if (!stepper_.segment_done()) start_steps(active);
+  print_progress(dt, std::chrono::duration<double>(clock::now() - step_start).count(),
+                 active_count);
 }
 
 // One collective write of every rank's particles, in ParticleIDs order (io/snapshot_writer.hpp).
@@ -328,16 +368,19 @@ void Simulation::write_snapshot() {
   next_snapshot_time_ = next_output_time(setup_, snapshot_number_, time_);
 }
 
-void Simulation::log_step(double dt, double step_wall, long long active) {
-  update_thermal_bookkeeping(p_, setup_.hydro);
+void Simulation::log_step(double dt) {
   const ConservedTotals totals =
       summed_over_ranks(conserved_totals(p_, setup_.hydro, domain_.owned()), domain_);
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
   log_->append(step_, time_, dt, totals, {.in = energy_in_, .out = 0.0});
-  if (step_ > 0)
-    fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
-               active, step_wall);
+}
+
+// The progress line of a step; its wall time is the whole step, the new steps included.
+void Simulation::print_progress(double dt, double step_wall, long long active) const {
+  if (!domain_.is_root()) return;
+  fmt::print("step {:6d}  t {:.6e}  dt {:.3e}  active {}  wall {:.3f} s\n", step_, time_, dt,
+             active, step_wall);
   std::fflush(stdout);
 }
 
@@ -378,7 +421,7 @@ RunEnd Simulation::run(RestartSchedule& schedule) {
   const long long updates_before = particle_updates_;
   if (!continued_) {
     write_snapshot();
-    log_step(0.0, 0.0, 0);
+    log_step(0.0);
   }
   RunEnd end = RunEnd::finished;
   while (!finished()) {
