@@ -48,9 +48,11 @@ def psph_binary():
     return path
 
 
-# The limit of one run_psph run: the longest (the ci Sod and Sedov runs) take about a minute on
-# one core of a quiet machine, so a run still going after 10 minutes has hung.
-RUN_TIMEOUT_S = 600
+# The limit of one run_psph run. The longest, the global-step pressure-energy Sedov run of
+# test_sedov_run.py (32^3 particles, ~2000 steps), takes about 5 minutes on a quiet core and was
+# measured over 10 minutes with the machine shared (scripts/test beside a suite loop): a run
+# still going after 20 minutes has hung.
+RUN_TIMEOUT_S = 1200
 
 
 def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params):
