@@ -67,3 +67,22 @@ def fit_growth_rate(times, amplitudes, window):
         return float("nan"), float("nan")
     fit = linregress(t[keep], np.log(m[keep]))
     return float(fit.slope), float(fit.stderr)
+
+
+def seeded_mode_amplitude(t_over_tau, seed, rho_1, rho_2):
+    """M(t) / M(0) of linear theory for the seeds of ics/make_kh.py (incompressible vortex sheet,
+    Chandrasekhar 1961, section 101): interface eta = Re[(a e^{sigma t} + b e^{-sigma t})
+    e^{ik(x - c_r t)}]. The eigenmode seed is the growing mode alone: e^{t / tau}. The Wengen
+    seed is v_y with eta(0) = 0, so a = -b and eta ~ sinh(sigma t); the v_y of side j at the
+    interface, d eta / dt + U_j d eta / dx, goes as cosh(sigma t) + i beta_j sinh(sigma t) with
+    beta_j = k (U_j - c_r) / sigma = -+ sqrt(rho_other / rho_j), and mode_amplitude weights the
+    two sides equally (the same volume at each distance), so
+        M(t) / M(0) = |cosh(t / tau) + i B sinh(t / tau)|,  B = (sqrt(rho_1 / rho_2) - sqrt(rho_2 / rho_1)) / 2
+    (the seed's compressive part leaves as sound: a constant factor on M, not in this curve)."""
+    t = np.asarray(t_over_tau, dtype=float)
+    if seed == "eigenmode":
+        return np.exp(t)
+    if seed != "wengen":
+        raise ValueError(f"no linear-theory curve for seed {seed!r}: choose wengen or eigenmode")
+    b = 0.5 * (np.sqrt(rho_1 / rho_2) - np.sqrt(rho_2 / rho_1))
+    return np.hypot(np.cosh(t), b * np.sinh(t))

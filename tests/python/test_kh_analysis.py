@@ -8,7 +8,8 @@ import h5py
 import numpy as np
 import pytest
 
-from psph_tools.kh import fit_growth_rate, interface_distance, kh_growth_rate, kh_timescale, mode_amplitude
+from psph_tools.kh import (fit_growth_rate, interface_distance, kh_growth_rate, kh_timescale, mode_amplitude,
+                           seeded_mode_amplitude)
 from psph_tools.mixing import crossings, mixed_fraction, overturned_fraction
 
 L = 256.0
@@ -62,6 +63,42 @@ def test_mode_amplitude_of_a_y_independent_mode():
     vel[:, 1] = 2.0 * np.sin(2.0 * np.pi * pos[:, 0] / WAVELENGTH)
     r = (1.0 - np.exp(-2.0 * np.pi)) / (2.0 * (1.0 - np.exp(-np.pi)))
     assert mode_amplitude(pos, vel, volume, WAVELENGTH, INTERFACES, L) == pytest.approx(2.0 / r, rel=5e-4)
+
+
+@pytest.mark.parametrize("contrast", [1.0, 2.0, 20.0])
+def test_seeded_curve_is_what_mode_amplitude_measures_on_the_linear_wengen_solution(contrast):
+    # The linear vortex-sheet solution started by a v_y seed with a flat interface: on side j
+    # v_y = Re[(cosh(s) + i beta_j sinh(s)) e^{i(kx - k c_r t)}] e^{-kd}, s = t / tau, beta_j =
+    # k (U_j - c_r) / sigma, dense phase (U = -40) between the interfaces. mode_amplitude on it,
+    # relative to t = 0, must be seeded_mode_amplitude (the two sides' equal weights): to the
+    # lattice's sampling of the sides' weights, ~1e-3 at 64 cells across.
+    pos, vol = kh_lattice()
+    dense = (pos[:, 1] >= INTERFACES[0]) & (pos[:, 1] < INTERFACES[1])
+    u = np.where(dense, -40.0, 40.0)
+    c_r = (contrast * -40.0 + 40.0) / (contrast + 1.0)
+    k = 2.0 * np.pi / WAVELENGTH
+    sigma = kh_growth_rate(contrast, 1.0, 80.0, WAVELENGTH)
+    beta = k * (u - c_r) / sigma
+    measured = []
+    for s in (0.0, 0.5, 1.0, 2.0):
+        phase = np.exp(1j * (k * pos[:, 0] - k * c_r * s / sigma))
+        vel = np.zeros_like(pos)
+        vel[:, 1] = np.real((np.cosh(s) + 1j * beta * np.sinh(s)) * phase) * seed_shape(pos)
+        measured.append(mode_amplitude(pos, vel, vol, WAVELENGTH, INTERFACES, L))
+    want = seeded_mode_amplitude(np.array([0.0, 0.5, 1.0, 2.0]), "wengen", contrast, 1.0)
+    assert np.array(measured) / measured[0] == pytest.approx(want, rel=2e-3)
+
+
+def test_seeded_curves_of_the_two_seeds():
+    t = np.linspace(0.0, 3.0, 31)
+    assert seeded_mode_amplitude(t, "eigenmode", 2.0, 1.0) == pytest.approx(np.exp(t), rel=1e-15)
+    # Equal densities: no pattern speed, M ~ cosh; late, half the growing mode's e^t times
+    # sqrt(1 + B^2), B = (sqrt(2) - sqrt(1/2)) / 2 for contrast 2.
+    assert seeded_mode_amplitude(t, "wengen", 1.0, 1.0) == pytest.approx(np.cosh(t), rel=1e-15)
+    late = seeded_mode_amplitude(20.0, "wengen", 2.0, 1.0) / np.exp(20.0)
+    assert late == pytest.approx(0.5 * np.sqrt(1.0 + (np.sqrt(2.0) - np.sqrt(0.5)) ** 2 / 4.0), rel=1e-12)
+    with pytest.raises(ValueError, match="seed 'glass'"):
+        seeded_mode_amplitude(t, "glass", 2.0, 1.0)
 
 
 def test_interface_distance_is_periodic():

@@ -1,5 +1,6 @@
 """scripts/suite: progress parsing, metrics/index writing, every problem's ICs and parameters
-accepted by psph at size ci, resuming a killed run, and `scripts/suite sod --size ci` end to end."""
+accepted by psph at size ci, the KH targets' configurations and options, resuming a killed run,
+and `scripts/suite sod`, `kh-fig3` and `kh-fig4 --size ci` end to end."""
 
 import io
 import json
@@ -83,7 +84,8 @@ def test_metrics_are_json_with_nan_as_null_and_index_lists_tests(tmp_path):
     assert json_safe({"k": (np.int64(3), float("inf"))}) == {"k": [3, None]}
 
 
-@pytest.mark.parametrize("name", ["sod", "sedov", "kh", "kh-fig5", "kh-fig6", "blob", "turbulence"])
+@pytest.mark.parametrize("name", ["sod", "sedov", "kh", "kh-fig3", "kh-fig4", "kh-fig5", "kh-fig6", "blob",
+                                  "turbulence"])
 def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
     # TimeMax = TimeBegin: psph reads IC and parameters, computes the first forces and writes
     # snapshot 000, which is enough for the analysis of the problems that need no t > 0.
@@ -96,10 +98,49 @@ def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
     result = run(spec, tmp_path / spec.label, psph_binary(), 2, name, io.StringIO())
     assert result.ok, result.error
     assert [s.name for s in result.snapshots()] == ["snapshot_000.hdf5"]
-    if name in ("kh", "kh-fig5", "kh-fig6", "blob"):
+    if name.startswith("kh") or name == "blob":
         metrics, figures = problem.analyse([result], tmp_path)
         assert all((tmp_path / f).stat().st_size > 5000 for f in figures)
         assert spec.label in metrics["runs"]
+
+
+def test_kh_runs_the_papers_configuration_by_default_and_the_options_replace_parts_of_it():
+    # Hopkins 2012, sections 3.1, 3.3, 4.3: quintic spline / 128, Morris & Monaghan viscosity with
+    # the Balsara switch, the Wengen IC with its v_y seed of 4 km/s at lambda = 128 kpc.
+    for size, particles in (("small", 125_000), ("paper", 1_000_000)):
+        for spec in cli.PROBLEMS["kh"]().runs(size, ("pressure-entropy", "density-entropy")):
+            p, setup = spec.params, spec.context["setup"]
+            assert (p["KernelType"], p["DesNumNgb"], p["ArtViscScheme"], p["BalsaraSwitch"]) == \
+                ("quintic-spline", 128, "morris-monaghan", 1)
+            assert (setup.seed, setup.layout, setup.perturbation, setup.wavelength, setup.box) == \
+                ("wengen", "lattice", 4.0, 128.0, (256.0, 256.0, 16.0))
+            assert setup.particles == particles
+    args = cli.parse_args(["kh", "--kernel", "wendland-c2-100", "--seed", "eigenmode", "--layout", "bcc"])
+    spec = cli.make_problem("kh", args).runs("small", ("pressure-entropy",))[0]
+    assert (spec.params["KernelType"], spec.params["DesNumNgb"]) == ("wendland-c2", 100)
+    assert (spec.context["setup"].seed, spec.context["setup"].layout) == ("eigenmode", "bcc")
+    fig3 = cli.PROBLEMS["kh-fig3"]().runs("small", ("pressure-entropy",))
+    assert {s.label: s.params["ArtViscScheme"] for s in fig3} == {"morris-monaghan": "morris-monaghan",
+                                                                  "constant": "constant"}
+    fig4 = cli.PROBLEMS["kh-fig4"]().runs("small", ("pressure-entropy",))
+    assert [(s.params["KernelType"], s.params["DesNumNgb"]) for s in fig4] == [
+        ("core-triangle-quartic", 442), ("core-triangle-cubic", 128), ("quintic-spline", 128), ("cubic-spline", 32)]
+    # One wavelength at the particle spacing of kh's small run (the 442-neighbour support needs the depth).
+    assert fig4[0].context["setup"].particles / (128 * 128 * 24) == pytest.approx(125_000 / (256 * 256 * 16))
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["kh-fig4", "--kernel", "cubic-32"], "kh-fig4 compares the kernels itself"),
+    (["kh-fig3", "--seed", "eigenmode"], None),
+    (["sod", "--seed", "eigenmode"], "--seed applies to the KH tests only, not to sod")])
+def test_kh_options_are_refused_where_they_do_not_apply(argv, message, tmp_path):
+    if message is None:  # accepted: kh-fig3 compares viscosities, the seed is free
+        assert cli.make_problem(argv[0], cli.parse_args(argv)).overrides == {"seed": "eigenmode"}
+        return
+    proc = subprocess.run([str(ROOT / "scripts" / "suite"), *argv, "--out", str(tmp_path / "out")],
+                          capture_output=True, text=True, env=dict(os.environ, PSPH_BINARY=str(psph_binary())))
+    assert proc.returncode == 2 and proc.stderr.strip().count("\n") == 0 and message in proc.stderr
+    assert not (tmp_path / "out").exists()
 
 
 def datasets(path):
@@ -194,6 +235,39 @@ def ci_pages(sod_suite):
     return out, procs
 
 
+@pytest.fixture(scope="module")
+def kh_figure_pages(sod_suite):
+    """`scripts/suite kh-fig3` and `kh-fig4` at size ci, 1 rank (at 5000 particles the halos of 2
+    ranks cost more than they save), into the folder of the Sod suite run."""
+    out, _ = sod_suite
+    env = dict(os.environ, PSPH_BINARY=str(psph_binary()))
+    return out, {name: subprocess.run([str(ROOT / "scripts" / "suite"), name, "--size", "ci", "--ranks", "1",
+                                       "--out", str(out)], capture_output=True, text=True, env=env, timeout=900)
+                 for name in ("kh-fig3", "kh-fig4")}
+
+
+@pytest.mark.parametrize("name, labels", [
+    ("kh-fig3", {"morris-monaghan", "constant"}),
+    ("kh-fig4", {"core-triangle-quartic-442", "core-triangle-cubic-128", "quintic-128", "cubic-32"})])
+def test_kh_fig3_and_fig4_at_ci_write_their_figures_and_metrics(kh_figure_pages, name, labels):
+    out, procs = kh_figure_pages
+    assert procs[name].returncode == 0, procs[name].stderr
+    m = json.loads((out / name / "metrics.json").read_text())
+    assert set(m["runs"]) == labels and all(s["ok"] for s in m["status"].values())
+    page = (out / "index.html").read_text()
+    assert all((out / name / f).stat().st_size > 5000 and f"{name}/{f}" in page for f in m["figures"])
+    # Linear theory of the Wengen seed fitted over 0.5-1.5 tau_KH (psph_tools.kh.seeded_mode_amplitude).
+    assert m["seed"] == "wengen" and m["seed_linear_rate_over_linear"] == pytest.approx(0.779, abs=1e-3)
+    for label, r in m["runs"].items():
+        assert r["end_time_tau"] == pytest.approx(0.7, abs=0.01)
+        # The IC's mode is the seed (mode_amplitude returns dv_y on the lattice, to ~1%: the
+        # SPH volumes at the interface), and at ci (5000 particles, support up to lambda / 4)
+        # the mode is smeared but neither lost nor blown up: within a factor 3 of the seed.
+        assert r["mode_amplitude"][0] == pytest.approx(1.0, abs=0.02), label
+        assert all(1.0 / 3.0 < a < 3.0 for a in r["mode_amplitude"]), label
+        assert np.isfinite(r["growth_rate_over_linear"]) and np.isfinite(r["final_mixed_fraction"])
+
+
 def test_suite_ci_sizes_of_sod_sedov_and_kh_share_one_index_page(ci_pages):
     out, procs = ci_pages
     for name, proc in procs.items():
@@ -207,10 +281,10 @@ def test_suite_ci_sizes_of_sod_sedov_and_kh_share_one_index_page(ci_pages):
     # Issue 4: adaptive steps with the limiter conserve energy to 1e-3 relative.
     assert sedov["abs_energy_error"] <= 1e-3
     kh = json.loads((out / "kh" / "metrics.json").read_text())["runs"]["pressure-entropy"]
-    # The ci run reaches its 1.5 tau_KH with the seeded mode still there: at ci the lattice
-    # noise holds it at 0.6-0.9 of the seed (docs/kh.md), so it must stay within a factor 3 of
-    # the seed (a lost or blown-up mode leaves that range; growth is measured at size small).
-    assert kh["end_time_tau"] == pytest.approx(1.5, abs=0.01)
+    # The ci run (the paper's configuration, one wavelength, 5000 particles) reaches its
+    # 0.7 tau_KH with the seeded mode still there: it must stay within a factor 3 of the seed
+    # (a lost or blown-up mode leaves that range; growth is measured at size small).
+    assert kh["end_time_tau"] == pytest.approx(0.7, abs=0.01)
     assert all(1.0 / 3.0 < a < 3.0 for a in kh["mode_amplitude"])
     turb = json.loads((out / "turbulence" / "metrics.json").read_text())["runs"]
     pe, de = turb["pressure-entropy"], turb["density-entropy"]

@@ -1,8 +1,9 @@
 """scripts/suite: generate ICs, run psph with mpirun on all cores, post-process into PNGs and a
 metrics.json per test, and write DIR/index.html.
 
-    scripts/suite {sod,sedov,kh,kh-fig5,kh-fig6,blob,turbulence,all} [--size ci|small|paper]
-                  [--formulation F ...] [--out DIR] [--ranks N] [--psph PATH] [--resume]
+    scripts/suite {sod,sedov,kh,kh-fig3,kh-fig4,kh-fig5,kh-fig6,blob,turbulence,all}
+                  [--size ci|small|paper] [--formulation F ...] [--out DIR] [--ranks N]
+                  [--psph PATH] [--resume] [--kernel K] [--seed S] [--layout L]
 
 Each test gets DIR/<test>/ with its figures and metrics.json, and DIR/<test>/runs/<run>/ with
 ic.hdf5, run.param, psph.log, psph.err and psph's output folder out/. The index page lists
@@ -10,16 +11,21 @@ every test in DIR, so tests run separately into one DIR share a page. Exit statu
 failed. With --resume, runs already finished in DIR are not rerun and runs that were stopped or
 killed after writing a restart set continue from it (psph -r; psph_tools.suite.runner), so the
 same command run again after an interruption completes the test and its analysis.
+
+The KH tests run the paper's configuration (quintic spline / 128, Wengen seed, Morris & Monaghan
+viscosity; psph_tools.suite.kh); --kernel, --seed and --layout replace a part of it (e.g.
+--kernel wendland-c2-100 --seed eigenmode --layout bcc, the earlier small runs of docs/kh.md).
 """
 
 import argparse
 import os
+from functools import partial
 import sys
 from pathlib import Path
 
 from psph_tools.suite import paths
 from psph_tools.suite.blob import Blob
-from psph_tools.suite.kh import KelvinHelmholtz
+from psph_tools.suite.kh import KERNELS, LAYOUTS, NAMES, SEEDS, KelvinHelmholtz
 from psph_tools.suite.problem import SIZES
 from psph_tools.suite.report import write_index, write_metrics
 from psph_tools.suite.runner import run
@@ -27,9 +33,9 @@ from psph_tools.suite.sedov import Sedov
 from psph_tools.suite.sod import Sod
 from psph_tools.suite.turbulence import Turbulence
 
-PROBLEMS = {"sod": Sod, "sedov": Sedov, "kh": lambda: KelvinHelmholtz("wengen"),
-            "kh-fig5": lambda: KelvinHelmholtz("fig5"), "kh-fig6": lambda: KelvinHelmholtz("fig6"),
-            "blob": Blob, "turbulence": Turbulence}
+KH_TESTS = {name: partial(KelvinHelmholtz, variant) for variant, name in NAMES.items()}
+PROBLEMS = {"sod": Sod, "sedov": Sedov, **KH_TESTS, "blob": Blob, "turbulence": Turbulence}
+KH_OPTIONS = ("kernel", "seed", "layout")
 
 
 def parse_args(argv):
@@ -47,7 +53,20 @@ def parse_args(argv):
                    help="psph executable (default $PSPH_BINARY, else build/psph)")
     p.add_argument("--resume", action="store_true",
                    help="keep finished runs in DIR and continue interrupted ones from their restart set")
+    p.add_argument("--kernel", choices=KERNELS, help="KH tests: kernel and neighbour number (default quintic-128)")
+    p.add_argument("--seed", choices=SEEDS, help="KH tests: v_y seed (default wengen) or the eigenmode")
+    p.add_argument("--layout", choices=LAYOUTS, help="KH tests: particle layout (default lattice, ics/make_kh.py)")
     return p.parse_args(argv)
+
+
+def make_problem(name, args):
+    """The Problem of a test name; the KH options go to the KH tests, and are refused by the others."""
+    options = {k: getattr(args, k) for k in KH_OPTIONS if getattr(args, k) is not None}
+    if name in KH_TESTS:
+        return PROBLEMS[name](**options)
+    if options:
+        raise ValueError(f"--{next(iter(options))} applies to the KH tests only, not to {name}")
+    return PROBLEMS[name]()
 
 
 def run_test(problem, args):
@@ -78,10 +97,15 @@ def main(argv=None):
         print(f"scripts/suite: psph binary {args.psph} not found: run scripts/build", file=sys.stderr)
         return 2
     names = list(PROBLEMS) if args.test == "all" else [args.test]
+    try:
+        problems = [make_problem(name, args) for name in names]
+    except ValueError as error:
+        print(f"scripts/suite: {error}", file=sys.stderr)
+        return 2
     args.out.mkdir(parents=True, exist_ok=True)
     ok = True
-    for name in names:
-        ok &= run_test(PROBLEMS[name](), args)
+    for problem in problems:
+        ok &= run_test(problem, args)
         index = write_index(args.out)
     print(f"wrote {index}")
     return 0 if ok else 1
