@@ -32,13 +32,16 @@ and kh-fig6 the configuration of its measured small run (Wendland C2 / 100, BCC 
 eigenmode seed; cubic spline / 32 at the other sizes).
 
 Sizes (kh_setup; resolution relative to the paper's 10^6 particles in docs/kh.md): at ci the
-paper family runs one wavelength in a 128 x 128 x 64 kpc box with CI_PARTICLES (smoke test of
-the whole chain within the CI budget; the 64 kpc depth is what lets the 442-neighbour kernel's
+paper family runs one wavelength in a 128 x 128 x 80 kpc box with CI_PARTICLES (smoke test of
+the whole chain within the CI budget; the 80 kpc depth is what lets the 442-neighbour kernel's
 support fit under half the depth at so few particles); at small kh and kh-fig3 run the full
 Wengen box with SMALL_PARTICLES, kh-fig4 one wavelength (128 x 128 x 24 kpc) at the same
-particle spacing (FIG4_SMALL_BOX: the 442-neighbour support, 8.7 kpc there, needs more than
-16 kpc of depth); at paper every target has the paper's box and 10^6 particles. Runs beyond ci
-write a restart set every RESTART_SECONDS of wall time (`scripts/suite ... --resume`).
+particle spacing (FIG4_SMALL_BOX: the 442-neighbour support, 11.0 kpc there, needs more than
+16 kpc of depth); at paper every target has the paper's box and 10^6 particles. The paper
+family ends at PAPER_FAMILY_END (ci: 0.7 tau_KH, three snapshots in the fit window; small:
+2 tau_KH, the paper's first Fig. 2 time, within an hour on 2 cores), at paper at the time of the
+paper's figure. Runs beyond ci write a restart set every RESTART_SECONDS of wall time
+(`scripts/suite ... --resume`).
 """
 
 from dataclasses import dataclass, replace
@@ -62,7 +65,7 @@ PAPER_END = {"wengen": 8.0, "fig3": 12.0, "fig4": 3.0, "fig5": 3.0, "fig6": 10.0
 SNAPSHOT_INTERVAL = {"ci": 0.1, "small": 0.1, "paper": 0.25}  # tau_KH
 FIT_WINDOW = (0.5, 1.5)  # tau_KH
 LATE_WINDOW = (1.5, 3.0)  # tau_KH
-WRAP_BY = 3.0  # tau_KH: the time by which the rolls must have wrapped (issue 14)
+WRAP_BY = 3.0  # tau_KH: the time by which the rolls must have wrapped
 WRAPPED_FRACTION = 0.1  # overturned fraction of the interface columns that counts as wrapped
 MAP_TIMES = {"ci": (0.5, 1.0, 1.5), "small": (1.0, 2.0, 3.0)}
 MAP_PIXELS = {"ci": 256, "small": 512, "paper": 512}
