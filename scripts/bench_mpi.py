@@ -29,7 +29,7 @@ from psph_tools.mpirun import mpirun_flags  # noqa: E402
 def mpirun(ranks):
     if ranks == 1:
         return []
-    return ["mpirun", *mpirun_flags(ranks), "--mca", "mpi_yield_when_idle", "1", "-np", str(ranks)]
+    return ["mpirun", *mpirun_flags(ranks), "-np", str(ranks)]
 
 
 def timed(command, cpu_file):

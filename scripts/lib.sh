@@ -9,11 +9,12 @@ psph_die() { printf '[psph] error: %s\n' "$*" >&2; exit 1; }
 
 # mpirun with the flags this machine needs: --allow-run-as-root as root, --oversubscribe
 # when more ranks are asked for than there are cores, --bind-to none (Open MPI binds every job
-# to cores from core 0, so jobs side by side would share them; scripts/psph_tools/mpirun.py).
+# to cores from core 0, so jobs side by side would share them) and mpi_yield_when_idle (waiting
+# ranks give up the core instead of spinning); the reasons are in scripts/psph_tools/mpirun.py.
 # Usage: psph_mpirun NP command...
 psph_mpirun() {
   local np="$1"; shift
-  local flags=(--bind-to none)
+  local flags=(--bind-to none --mca mpi_yield_when_idle 1)
   [ "$(id -u)" = 0 ] && flags+=(--allow-run-as-root)
   [ "$np" -gt "$(nproc)" ] && flags+=(--oversubscribe)
   OMPI_MCA_rmaps_base_oversubscribe=1 mpirun "${flags[@]}" -np "$np" "$@"

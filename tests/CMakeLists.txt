@@ -5,7 +5,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 find_program(PSPH_MPIRUN NAMES mpirun mpiexec REQUIRED)
-set(PSPH_MPIRUN_FLAGS --oversubscribe --bind-to none)  # unbound: ctest -j runs jobs side by side
+# Unbound and yielding while idle: ctest -j runs jobs side by side (scripts/psph_tools/mpirun.py).
+set(PSPH_MPIRUN_FLAGS --oversubscribe --bind-to none --mca mpi_yield_when_idle 1)
 execute_process(COMMAND id -u OUTPUT_VARIABLE psph_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(psph_uid STREQUAL "0")
   list(APPEND PSPH_MPIRUN_FLAGS --allow-run-as-root)

@@ -3,7 +3,11 @@ psph_mpirun: --allow-run-as-root as root, --oversubscribe when more ranks than c
 for, and --bind-to none. Open MPI binds the ranks of every job to cores counted from core 0, so
 two single-rank jobs started side by side (ctest -j2, two suite runs) would share core 0 while
 the other cores idle (seen on this 2-core machine: three 1-rank psph runs, all bound to core 0,
-at 33% of a core each). A cluster job script that wants binding passes its own mpirun flags."""
+at 33% of a core each). And the ranks yield the core while they wait for a message
+(mpi_yield_when_idle): Open MPI's ranks otherwise spin, so that with jobs side by side on few
+cores a rank burns the time slice its partner needs to send (measured: two 2-rank jobs of
+test_mpi_io_locks.py at load average 11 on 2 cores, 231 s spinning, 54 s yielding). A cluster
+job script that wants binding or spinning passes its own mpirun flags."""
 
 import os
 
@@ -13,7 +17,7 @@ def mpirun_flags(ranks):
     flags = ["--allow-run-as-root"] if os.geteuid() == 0 else []
     if ranks > (os.cpu_count() or 1):
         flags.append("--oversubscribe")
-    return [*flags, "--bind-to", "none"]
+    return [*flags, "--bind-to", "none", "--mca", "mpi_yield_when_idle", "1"]
 
 
 def mpirun_command(ranks, command, direct_single_rank=False):

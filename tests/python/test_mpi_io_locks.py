@@ -31,8 +31,10 @@ STEPS = 20
 PARAMS = dict(TimeMax=STEPS * 5e-4, TimeBetSnapshot=5e-4, MaxSizeTimestep=5e-4,
               IndividualTimesteps=0, UnitLength_in_cm=1, UnitMass_in_g=1,
               UnitVelocity_in_cm_per_s=1)
-# A run takes seconds; a minute for each, with 4 at once on 2 cores, fails a hang in minutes.
-RUN_TIMEOUT_S = 120
+# A run takes seconds on a quiet machine; several minutes were measured with a CI run and
+# four builds beside it (load average 18 on 2 cores). Five minutes each still fails a hang, which
+# never ends, within minutes.
+RUN_TIMEOUT_S = 300
 # The bound for the second SIGTERM to end a run stuck in a write.
 FORCED_STOP_S = 5
 EXIT_FORCED_STOP = 5  # restart_signals.hpp

@@ -67,6 +67,8 @@ def test_mpirun_flags():
     assert "--oversubscribe" in cmd and cmd[-2:] == ["psph", "run.param"]
     assert ("--allow-run-as-root" in cmd) == (os.geteuid() == 0)
     assert "--oversubscribe" not in mpirun_command(1, ["psph"])
+    yield_at = cmd.index("mpi_yield_when_idle")
+    assert cmd[yield_at - 1] == "--mca" and cmd[yield_at + 1] == "1"
 
 
 def test_metrics_are_json_with_nan_as_null_and_index_lists_tests(tmp_path):
