@@ -7,7 +7,7 @@ target_include_directories(psph_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(psph_core PUBLIC PSPH_VERSION="${PROJECT_VERSION}")
 
 file(GLOB_RECURSE PSPH_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/params/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ranks/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/params/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tree/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/domain/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/hydro/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/timestep/*.cpp

@@ -6,17 +6,14 @@
 namespace psph {
 
 SlabTransform::SlabTransform(int n, MPI_Comm comm)
-    : n_(n), comm_(comm), pad_(2 * (static_cast<std::size_t>(n) / 2 + 1)) {
+    : n_(n), ranks_(comm), pad_(2 * (static_cast<std::size_t>(n) / 2 + 1)) {
   fftw_mpi_init();  // idempotent
   ptrdiff_t local_n0 = 0, local_0_start = 0;
   const ptrdiff_t alloc = fftw_mpi_local_size_3d(n, n, n / 2 + 1, comm, &local_n0, &local_0_start);
   first_ = static_cast<int>(local_0_start);
   planes_ = static_cast<int>(local_n0);
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
   const int mine[2] = {first_, planes_};
-  slabs_.resize(2 * static_cast<std::size_t>(ranks));
-  MPI_Allgather(mine, 2, MPI_INT, slabs_.data(), 2, MPI_INT, comm);
+  slabs_ = ranks_.all_gather(std::span<const int>(mine));
   data_ = fftw_alloc_real(static_cast<std::size_t>(std::max<ptrdiff_t>(2 * alloc, 1)));
   if (data_ == nullptr) throw std::bad_alloc();
   plan_ = fftw_mpi_plan_dft_r2c_3d(n, n, n, data_, reinterpret_cast<fftw_complex*>(data_), comm,
@@ -45,8 +42,7 @@ std::vector<double> SlabTransform::gather_slab(const GridPlanes& grid) const {
     const double* send = mine.empty() ? zeros.data() : mine.data();
     const bool own = i >= first_ && i < first_ + planes_;
     double* recv = own ? slab.data() + static_cast<std::size_t>(i - first_) * plane_size : nullptr;
-    MPI_Reduce(send, recv, static_cast<int>(plane_size), MPI_DOUBLE, MPI_SUM, owner_of_plane(i),
-               comm_);
+    ranks_.sum_to({send, plane_size}, {recv, recv ? plane_size : 0}, owner_of_plane(i));
   }
   return slab;
 }

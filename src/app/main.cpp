@@ -2,17 +2,15 @@
 // into one printed line and an exit status: 0 finished, 2 bad input, 3 failed run (or out of
 // memory), 4 stopped by SIGTERM/SIGINT/SIGUSR1 after writing a restart set (resubmit with -r),
 // 5 ended at once by a second SIGTERM/SIGINT (restart_signals.hpp), 1 internal error.
-#include <mpi.h>
-
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
 
-#include "psph/app/mpi_io_components.hpp"
 #include "psph/app/run.hpp"
 #include "psph/core/error.hpp"
 #include "psph/params/docs.hpp"
+#include "psph/ranks/mpi_session.hpp"
 
 namespace {
 
@@ -30,12 +28,13 @@ int report(int rank, int status, const char* kind, const char* what) {
   return status;
 }
 
-int run_guarded(const Options& opt, int rank) {
+int run_guarded(const Options& opt, const psph::MpiSession& mpi) {
+  const int rank = mpi.world_rank();
   try {
     if (opt.print_params) return std::fputs(psph::params::print_params().c_str(), stdout), 0;
     if (opt.print_params_markdown)
       return std::fputs(psph::params::parameters_markdown().c_str(), stdout), 0;
-    const psph::RunEnd end = psph::run_parameter_file(opt.run, MPI_COMM_WORLD);
+    const psph::RunEnd end = psph::run_parameter_file(opt.run, mpi.world());
     return end == psph::RunEnd::stopped ? exit_stopped : 0;
   } catch (const psph::InputError& e) {
     return report(rank, 2, "error", e.what());
@@ -68,11 +67,6 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  psph::choose_mpi_io_components();
-  MPI_Init(&argc, &argv);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  const int status = run_guarded(opt, rank);
-  MPI_Finalize();
-  return status;
+  const psph::MpiSession mpi(argc, argv);
+  return run_guarded(opt, mpi);
 }

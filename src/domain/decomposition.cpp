@@ -28,16 +28,8 @@ std::vector<Sample> local_samples(std::span<const PHKey> keys, std::span<const d
   return samples;
 }
 
-std::vector<Sample> gather_samples(MPI_Comm comm, const std::vector<Sample>& mine) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  const int bytes = static_cast<int>(mine.size() * sizeof(Sample));
-  std::vector<int> counts(ranks), displs(ranks, 0);
-  MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  std::exclusive_scan(counts.begin(), counts.end(), displs.begin(), 0);
-  std::vector<Sample> all((displs.back() + counts.back()) / sizeof(Sample));
-  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE,
-                 comm);
+std::vector<Sample> gather_samples(const Ranks& ranks, const std::vector<Sample>& mine) {
+  std::vector<Sample> all = ranks.all_gather(std::span<const Sample>(mine));
   std::sort(all.begin(), all.end(), [](const Sample& a, const Sample& b) { return a.key < b.key; });
   return all;
 }
@@ -58,31 +50,31 @@ std::vector<PHKey> sampled_splitters(const std::vector<Sample>& all, int ranks) 
   return splitters;
 }
 
-// The global cost of the keys below each of `at` (one allreduce), identical on every rank.
+// The global cost of the keys below each of `at` (one allreduce, then the root's result
+// broadcast, so that it is the same bits on every rank).
 class CostBelow {
  public:
-  CostBelow(MPI_Comm comm, std::span<const PHKey> keys, std::span<const double> cost)
-      : comm_(comm), keys_(keys), prefix_(keys.size() + 1, 0.0) {
+  CostBelow(const Ranks& ranks, std::span<const PHKey> keys, std::span<const double> cost)
+      : ranks_(ranks), keys_(keys), prefix_(keys.size() + 1, 0.0) {
     std::partial_sum(cost.begin(), cost.end(), prefix_.begin() + 1);
   }
   std::vector<double> operator()(std::span<const PHKey> at) const {
     std::vector<double> below(at.size());
     for (std::size_t r = 0; r < at.size(); ++r)
       below[r] = prefix_[std::lower_bound(keys_.begin(), keys_.end(), at[r]) - keys_.begin()];
-    MPI_Allreduce(MPI_IN_PLACE, below.data(), static_cast<int>(below.size()), MPI_DOUBLE, MPI_SUM,
-                  comm_);
-    MPI_Bcast(below.data(), static_cast<int>(below.size()), MPI_DOUBLE, 0, comm_);
+    ranks_.sum_each(below);
+    ranks_.broadcast(below);
     return below;
   }
   double total() const {
     double t = prefix_.back();
-    MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_SUM, comm_);
-    MPI_Bcast(&t, 1, MPI_DOUBLE, 0, comm_);
+    ranks_.sum_each(std::span<double>(&t, 1));
+    ranks_.broadcast(std::span<double>(&t, 1));
     return t;
   }
 
  private:
-  MPI_Comm comm_;
+  const Ranks& ranks_;
   std::span<const PHKey> keys_;
   std::vector<double> prefix_;
 };
@@ -118,13 +110,13 @@ std::vector<PHKey> refined_splitters(const CostBelow& cost_below, std::vector<PH
 
 }  // namespace
 
-std::vector<PHKey> equal_cost_splitters(MPI_Comm comm, std::span<const PHKey> keys,
+std::vector<PHKey> equal_cost_splitters(const Ranks& ranks, std::span<const PHKey> keys,
                                         std::span<const double> cost, int samples_per_rank) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  if (ranks == 1) return {};
-  const std::vector<Sample> all = gather_samples(comm, local_samples(keys, cost, samples_per_rank));
-  return refined_splitters(CostBelow(comm, keys, cost), sampled_splitters(all, ranks), ranks);
+  if (ranks.size() == 1) return {};
+  const std::vector<Sample> all =
+      gather_samples(ranks, local_samples(keys, cost, samples_per_rank));
+  return refined_splitters(CostBelow(ranks, keys, cost), sampled_splitters(all, ranks.size()),
+                           ranks.size());
 }
 
 int owner_of(PHKey key, std::span<const PHKey> splitters) {

@@ -10,7 +10,7 @@ namespace psph {
 namespace {
 
 // The key grid's corner and extent: the box if periodic, else the global bounding box.
-void key_frame(MPI_Comm comm, const Particles& p, const Box& box, std::array<double, 3>& lo,
+void key_frame(const Ranks& ranks, const Particles& p, const Box& box, std::array<double, 3>& lo,
                std::array<double, 3>& extent) {
   if (box.periodic) {
     lo = {0.0, 0.0, 0.0}, extent = box.size;
@@ -21,7 +21,7 @@ void key_frame(MPI_Comm comm, const Particles& p, const Box& box, std::array<dou
   for (std::size_t i = 0; i < p.size(); ++i)
     for (int a = 0; a < 3; ++a)
       e[a] = std::max(e[a], -p.pos[a][i]), e[3 + a] = std::max(e[3 + a], p.pos[a][i]);
-  MPI_Allreduce(MPI_IN_PLACE, e.data(), 6, MPI_DOUBLE, MPI_MAX, comm);
+  ranks.max_each(e);
   for (int a = 0; a < 3; ++a) {
     lo[a] = -e[a];
     const double span = e[3 + a] - lo[a];
@@ -40,7 +40,7 @@ void Domain::decompose(Particles& p, ParticleSteps& steps, const Box& box,
   if (size_ == 1) return;
   drop_ghosts(p, steps);
   std::array<double, 3> lo, extent;
-  key_frame(comm_, p, box, lo, extent);
+  key_frame(ranks_, p, box, lo, extent);
   const std::vector<PHKey> keys = peano_hilbert_keys(p.pos, p.size(), lo, extent);
   std::vector<std::uint32_t> order(p.size());
   std::iota(order.begin(), order.end(), 0u);
@@ -52,12 +52,12 @@ void Domain::decompose(Particles& p, ParticleSteps& steps, const Box& box,
     if (!cost.empty()) sorted_cost[k] = cost[order[k]];
   }
   const std::vector<PHKey> splitters =
-      equal_cost_splitters(comm_, sorted, sorted_cost, options_.samples_per_rank);
+      equal_cost_splitters(ranks_, sorted, sorted_cost, options_.samples_per_rank);
   p.permute(order);
   steps.permute(order);
   std::vector<int> dest(p.size());
   for (std::size_t k = 0; k < sorted.size(); ++k) dest[k] = owner_of(sorted[k], splitters);
-  const ExchangeVolume v = exchange_particles(comm_, p, steps, dest, fault_);
+  const ExchangeVolume v = exchange_particles(ranks_, p, steps, dest, fault_);
   halo_ = Halo{};
   owned_ = p.size();
   ++counters_.exchanges;

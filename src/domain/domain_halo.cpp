@@ -8,7 +8,7 @@ namespace psph {
 void Domain::build_halo(Particles& p, ParticleSteps& steps, const Box& box) {
   owned_ = p.size();
   if (size_ == 1) return;
-  halo_.build(comm_, p, steps, box, margin_, options_.halo_skin);
+  halo_.build(ranks_, p, steps, box, margin_, options_.halo_skin);
   const HaloVolume& v = halo_.volume();
   ++counters_.halo_builds;
   counters_.ghosts += v.ghosts;
@@ -31,7 +31,7 @@ bool Domain::keep_halo(const Particles& p) {
 void Domain::update_changed_ghosts(Particles& p, ParticleSteps& steps,
                                    const std::vector<std::uint8_t>& changed) {
   const std::uint64_t before = halo_.volume().changed_bytes;
-  halo_.update_changed(comm_, p, steps, changed);
+  halo_.update_changed(ranks_, p, steps, changed);
   counters_.changed_record_bytes += halo_.volume().changed_bytes - before;
 }
 

@@ -69,21 +69,19 @@ struct Totals {
   std::uint64_t count = 0, checksum = 0;
 };
 
-Totals global_totals(MPI_Comm comm, const Particles& p) {
-  Totals t{p.size(), mass_checksum(p.mass)};
-  MPI_Allreduce(MPI_IN_PLACE, &t, 2, MPI_UINT64_T, MPI_SUM, comm);
-  return t;
+Totals global_totals(const Ranks& ranks, const Particles& p) {
+  std::uint64_t t[2] = {p.size(), mass_checksum(p.mass)};
+  ranks.sum_each(t);
+  return {t[0], t[1]};
 }
 
 // Every rank's first mismatching block, known to all ranks; throws the same RunError on every
 // rank if there is any, or if the global totals changed.
-void check_exchange(MPI_Comm comm, const Totals& before, const Totals& after, Mismatch local) {
-  int ranks = 0;
-  MPI_Comm_size(comm, &ranks);
-  std::vector<Mismatch> all(ranks);
-  MPI_Allgather(&local, sizeof(Mismatch), MPI_BYTE, all.data(), sizeof(Mismatch), MPI_BYTE, comm);
+void check_exchange(const Ranks& ranks, const Totals& before, const Totals& after,
+                    Mismatch local) {
+  const std::vector<Mismatch> all = ranks.all_gather(local);
   std::string blocks;
-  for (int r = 0; r < ranks; ++r)
+  for (int r = 0; r < ranks.size(); ++r)
     if (all[r].from >= 0)
       blocks += fmt::format("; rank {} sent rank {} {} particles (mass checksum {:#x}), rank {} "
                             "received {} (mass checksum {:#x})",
@@ -116,42 +114,30 @@ std::uint64_t mass_checksum(std::span<const double> mass) {
   return sum;
 }
 
-ExchangeVolume exchange_particles(MPI_Comm comm, Particles& p, ParticleSteps& steps,
+ExchangeVolume exchange_particles(const Ranks& ranks, Particles& p, ParticleSteps& steps,
                                   std::span<const int> dest,
                                   const std::optional<ExchangeFault>& fault) {
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &ranks);
-  const Totals before = global_totals(comm, p);
-  std::vector<int> send_counts, recv_counts(ranks);
-  const std::vector<std::uint32_t> order = order_by_destination(dest, ranks, send_counts);
+  const int rank = ranks.rank();
+  const Totals before = global_totals(ranks, p);
+  std::vector<int> send_counts, recv_counts(ranks.size());
+  const std::vector<std::uint32_t> order = order_by_destination(dest, ranks.size(), send_counts);
   const std::vector<Block> sent = declared_blocks(p, order, send_counts);
-  std::vector<Block> declared(ranks);
-  MPI_Alltoall(sent.data(), sizeof(Block), MPI_BYTE, declared.data(), sizeof(Block), MPI_BYTE,
-               comm);
-  for (int r = 0; r < ranks; ++r) recv_counts[r] = static_cast<int>(declared[r].count);
-  std::vector<int> send_displs(ranks, 0), recv_displs(ranks, 0);
-  std::exclusive_scan(send_counts.begin(), send_counts.end(), send_displs.begin(), 0);
+  const std::vector<Block> declared = ranks.all_to_all_each(std::span<const Block>(sent));
+  for (int r = 0; r < ranks.size(); ++r) recv_counts[r] = static_cast<int>(declared[r].count);
+  std::vector<int> recv_displs(ranks.size(), 0);
   std::exclusive_scan(recv_counts.begin(), recv_counts.end(), recv_displs.begin(), 0);
   const std::size_t stride = record_size(p, steps);
   std::vector<std::byte> out(order.size() * stride);
   pack_records(p, steps, order, out.data());
-  const int total = std::accumulate(recv_counts.begin(), recv_counts.end(), 0);
-  std::vector<std::byte> in(static_cast<std::size_t>(total) * stride);
-  MPI_Datatype record;
-  MPI_Type_contiguous(static_cast<int>(stride), MPI_BYTE, &record);
-  MPI_Type_commit(&record);
-  MPI_Alltoallv(out.data(), send_counts.data(), send_displs.data(), record, in.data(),
-                recv_counts.data(), recv_displs.data(), record, comm);
-  MPI_Type_free(&record);
+  std::vector<std::byte> in = ranks.all_to_all_bytes(out, stride, send_counts, recv_counts);
   if (fault)
     apply_fault(*fault, rank, record_mass_offset(p, steps), stride, recv_counts, recv_displs, in);
   const int kept = std::accumulate(recv_counts.begin(), recv_counts.end(), 0);
   p.resize(kept);
   steps.resize(kept);
-  for (int r = 0, first = 0; r < ranks; first += recv_counts[r], ++r)
+  for (int r = 0, first = 0; r < ranks.size(); first += recv_counts[r], ++r)
     unpack_records(p, steps, first, recv_counts[r], in.data() + recv_displs[r] * stride);
-  check_exchange(comm, before, global_totals(comm, p), first_mismatch(p, declared, recv_counts));
+  check_exchange(ranks, before, global_totals(ranks, p), first_mismatch(p, declared, recv_counts));
   const std::uint64_t moved = order.size() - static_cast<std::uint64_t>(send_counts[rank]);
   return {moved, moved * stride};
 }

@@ -46,11 +46,8 @@ std::vector<std::vector<std::uint32_t>> send_lists(const Particles& p,
 
 }  // namespace
 
-void Halo::build(MPI_Comm comm, Particles& p, ParticleSteps& steps, const Box& box, double margin,
-                 double skin_fraction) {
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &ranks);
+void Halo::build(const Ranks& ranks, Particles& p, ParticleSteps& steps, const Box& box,
+                 double margin, double skin_fraction) {
   owned_ = p.size();
   built_ = true;
   box_ = box;
@@ -58,11 +55,11 @@ void Halo::build(MPI_Comm comm, Particles& p, ParticleSteps& steps, const Box& b
   pos_at_build_ = p.pos;
   const RankExtent mine = rank_extent(p, p.size());
   coverage_ = margin * mine.h_max;
-  const std::vector<RankExtent> all = all_rank_extents(comm, mine);
+  const std::vector<RankExtent> all = all_rank_extents(ranks, mine);
   double h_max = 0.0;
   for (const RankExtent& e : all) h_max = std::max(h_max, e.h_max);
   skin_ = skin_fraction * h_max;
-  send_ = send_lists(p, all, rank, box, margin, skin_);
+  send_ = send_lists(p, all, ranks.rank(), box, margin, skin_);
   const std::size_t stride = record_size(p, steps);
   std::vector<std::byte> out;
   for (const auto& list : send_) {
@@ -70,14 +67,11 @@ void Halo::build(MPI_Comm comm, Particles& p, ParticleSteps& steps, const Box& b
     out.resize(at + list.size() * stride);
     pack_records(p, steps, list, out.data() + at);
   }
-  std::vector<int> send_counts(ranks);
-  for (int r = 0; r < ranks; ++r) send_counts[r] = static_cast<int>(send_[r].size());
-  recv_counts_.assign(ranks, 0);
-  MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts_.data(), 1, MPI_INT, comm);
-  recv_first_.assign(ranks, 0);
+  recv_counts_ = ranks.all_to_all_each(std::span<const int>(send_counts()));
+  recv_first_.assign(recv_counts_.size(), 0);
   std::exclusive_scan(recv_counts_.begin(), recv_counts_.end(), recv_first_.begin(), 0);
   std::vector<std::byte> in;
-  exchange_bytes(comm, stride, out, in);
+  exchange_bytes(ranks, stride, out, in);
   ghosts_ = in.size() / stride;
   p.resize(owned_ + ghosts_);
   steps.resize(owned_ + ghosts_);
@@ -104,33 +98,26 @@ double Halo::growth(const Particles& p) const {
   return worst;
 }
 
-// Alltoallv of a per-destination list of T (counts per rank), returning the received lists.
+// A per-destination list of T to each rank (counts per rank), returning the received lists.
 template <class T>
-std::vector<T> exchange_lists(MPI_Comm comm, const std::vector<std::vector<T>>& out,
-                              MPI_Datatype type, std::vector<int>& recv_counts) {
-  const int ranks = static_cast<int>(out.size());
-  std::vector<int> send_counts(ranks), send_displs(ranks, 0), recv_displs(ranks, 0);
+std::vector<T> exchange_lists(const Ranks& ranks, const std::vector<std::vector<T>>& out,
+                              std::vector<int>& recv_counts) {
+  std::vector<int> send_counts(out.size());
   std::vector<T> flat;
-  for (int r = 0; r < ranks; ++r) {
+  for (std::size_t r = 0; r < out.size(); ++r) {
     send_counts[r] = static_cast<int>(out[r].size());
     flat.insert(flat.end(), out[r].begin(), out[r].end());
   }
-  recv_counts.assign(ranks, 0);
-  MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm);
-  std::exclusive_scan(send_counts.begin(), send_counts.end(), send_displs.begin(), 0);
-  std::exclusive_scan(recv_counts.begin(), recv_counts.end(), recv_displs.begin(), 0);
-  std::vector<T> in(static_cast<std::size_t>(recv_displs.back() + recv_counts.back()));
-  MPI_Alltoallv(flat.data(), send_counts.data(), send_displs.data(), type, in.data(),
-                recv_counts.data(), recv_displs.data(), type, comm);
-  return in;
+  recv_counts = ranks.all_to_all_each(std::span<const int>(send_counts));
+  return ranks.all_to_all(std::span<const T>(flat), send_counts, recv_counts);
 }
 
-std::vector<std::byte> Halo::exchange_entries(MPI_Comm comm,
+std::vector<std::byte> Halo::exchange_entries(const Ranks& ranks,
                                               const std::vector<std::vector<std::byte>>& out,
                                               std::size_t entry,
                                               std::vector<std::size_t>& ghost) const {
   std::vector<int> bytes;
-  const std::vector<std::byte> in = exchange_lists(comm, out, MPI_BYTE, bytes);
+  const std::vector<std::byte> in = exchange_lists(ranks, out, bytes);
   ghost.clear();
   std::size_t at = 0;
   for (std::size_t src = 0; src < bytes.size(); ++src)
@@ -142,7 +129,7 @@ std::vector<std::byte> Halo::exchange_entries(MPI_Comm comm,
   return in;
 }
 
-void Halo::update_changed(MPI_Comm comm, Particles& p, ParticleSteps& steps,
+void Halo::update_changed(const Ranks& ranks, Particles& p, ParticleSteps& steps,
                           const std::vector<std::uint8_t>& changed) {
   if (send_.size() <= 1) return;
   // For each destination: the positions in its send list of the changed particles.
@@ -151,7 +138,7 @@ void Halo::update_changed(MPI_Comm comm, Particles& p, ParticleSteps& steps,
     for (std::uint32_t k = 0; k < send_[r].size(); ++k)
       if (changed[send_[r][k]]) slots[r].push_back(k), which[r].push_back(send_[r][k]);
   std::vector<int> counts;
-  const std::vector<std::uint32_t> at = exchange_lists(comm, slots, MPI_UINT32_T, counts);
+  const std::vector<std::uint32_t> at = exchange_lists(ranks, slots, counts);
   const std::size_t stride = record_size(p, steps);
   std::vector<std::vector<std::byte>> records(send_.size());
   for (std::size_t r = 0; r < send_.size(); ++r) {
@@ -159,7 +146,7 @@ void Halo::update_changed(MPI_Comm comm, Particles& p, ParticleSteps& steps,
     pack_records(p, steps, which[r], records[r].data());
     volume_.changed_bytes += records[r].size() + which[r].size() * sizeof(std::uint32_t);
   }
-  const std::vector<std::byte> in = exchange_lists(comm, records, MPI_BYTE, counts);
+  const std::vector<std::byte> in = exchange_lists(ranks, records, counts);
   std::size_t k = 0;
   for (std::size_t src = 0; src < send_.size(); ++src)
     for (std::size_t end = k + counts[src] / stride; k < end; ++k)
@@ -171,22 +158,16 @@ void Halo::drop(Particles& p, ParticleSteps& steps) const {
   steps.resize(owned_);
 }
 
-// Alltoallv of the send lists' data (bytes_per_particle each) into the ghosts' slots.
-void Halo::exchange_bytes(MPI_Comm comm, std::size_t bytes_per_particle,
+std::vector<int> Halo::send_counts() const {
+  std::vector<int> counts(send_.size());
+  for (std::size_t r = 0; r < send_.size(); ++r) counts[r] = static_cast<int>(send_[r].size());
+  return counts;
+}
+
+// The send lists' data (bytes_per_particle each) into the ghosts' slots.
+void Halo::exchange_bytes(const Ranks& ranks, std::size_t bytes_per_particle,
                           const std::vector<std::byte>& out, std::vector<std::byte>& in) {
-  const int ranks = static_cast<int>(send_.size());
-  std::vector<int> send_counts(ranks), send_displs(ranks, 0), recv_displs(ranks, 0);
-  for (int r = 0; r < ranks; ++r) send_counts[r] = static_cast<int>(send_[r].size());
-  std::vector<int> recv_counts = recv_counts_;
-  std::exclusive_scan(send_counts.begin(), send_counts.end(), send_displs.begin(), 0);
-  std::exclusive_scan(recv_counts.begin(), recv_counts.end(), recv_displs.begin(), 0);
-  in.resize(static_cast<std::size_t>(recv_displs.back() + recv_counts.back()) * bytes_per_particle);
-  MPI_Datatype unit;
-  MPI_Type_contiguous(static_cast<int>(bytes_per_particle), MPI_BYTE, &unit);
-  MPI_Type_commit(&unit);
-  MPI_Alltoallv(out.data(), send_counts.data(), send_displs.data(), unit, in.data(),
-                recv_counts.data(), recv_displs.data(), unit, comm);
-  MPI_Type_free(&unit);
+  in = ranks.all_to_all_bytes(out, bytes_per_particle, send_counts(), recv_counts_);
 }
 
 }  // namespace psph

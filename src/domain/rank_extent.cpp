@@ -50,29 +50,21 @@ RankExtent rank_extent(const Particles& p, std::size_t n) {
   return e;
 }
 
-std::vector<RankExtent> all_rank_extents(MPI_Comm comm, const RankExtent& mine) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
+std::vector<RankExtent> all_rank_extents(const Ranks& ranks, const RankExtent& mine) {
   struct Header {
     Cuboid bounds;
     double h_max, count, boxes;
   };
   const Header h{mine.bounds, mine.h_max, static_cast<double>(mine.count),
                  static_cast<double>(mine.boxes.size())};
-  std::vector<Header> headers(ranks);
-  MPI_Allgather(&h, sizeof(Header), MPI_BYTE, headers.data(), sizeof(Header), MPI_BYTE, comm);
-  std::vector<int> counts(ranks), displs(ranks, 0);
-  for (int r = 0; r < ranks; ++r) counts[r] = static_cast<int>(headers[r].boxes) * sizeof(Cuboid);
-  std::exclusive_scan(counts.begin(), counts.end(), displs.begin(), 0);
-  std::vector<Cuboid> boxes((displs.back() + counts.back()) / sizeof(Cuboid));
-  MPI_Allgatherv(mine.boxes.data(), static_cast<int>(mine.boxes.size() * sizeof(Cuboid)), MPI_BYTE,
-                 boxes.data(), counts.data(), displs.data(), MPI_BYTE, comm);
-  std::vector<RankExtent> all(ranks);
-  for (int r = 0; r < ranks; ++r) {
-    const auto first = boxes.begin() + displs[r] / static_cast<int>(sizeof(Cuboid));
-    all[r] = {headers[r].bounds, {first, first + counts[r] / static_cast<int>(sizeof(Cuboid))},
-              headers[r].h_max, static_cast<std::size_t>(headers[r].count)};
-  }
+  const std::vector<Header> headers = ranks.all_gather(h);
+  std::vector<int> counts;
+  const std::vector<Cuboid> boxes = ranks.all_gather(std::span<const Cuboid>(mine.boxes), &counts);
+  std::vector<RankExtent> all(ranks.size());
+  auto first = boxes.begin();
+  for (int r = 0; r < ranks.size(); first += counts[r], ++r)
+    all[r] = {headers[r].bounds, {first, first + counts[r]}, headers[r].h_max,
+              static_cast<std::size_t>(headers[r].count)};
   return all;
 }
 

@@ -4,7 +4,7 @@
 
 namespace psph::h5 {
 
-PropertyList file_access(const IoRanks& ranks) {
+PropertyList file_access(const Ranks& ranks) {
   PropertyList fapl(H5Pcreate(H5P_FILE_ACCESS));
   const bool ok = fapl.valid() &&
                   (ranks.comm() == MPI_COMM_NULL ||
@@ -14,7 +14,7 @@ PropertyList file_access(const IoRanks& ranks) {
   return fapl;
 }
 
-PropertyList data_transfer(const IoRanks& ranks) {
+PropertyList data_transfer(const Ranks& ranks) {
   PropertyList dxpl(H5Pcreate(H5P_DATASET_XFER));
   const bool ok = dxpl.valid() && (ranks.comm() == MPI_COMM_NULL ||
                                    H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE) >= 0);

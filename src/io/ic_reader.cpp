@@ -13,7 +13,7 @@
 #include "psph/io/hdf5_read_rows.hpp"
 #include "psph/io/ic_header.hpp"
 #include "psph/io/initial_conditions.hpp"
-#include "psph/io/io_ranks.hpp"
+#include "psph/ranks/ranks.hpp"
 #include "psph/io/parallel_order.hpp"
 #include "psph/io/row_range.hpp"
 
@@ -69,7 +69,7 @@ struct GasSlice {
 };
 
 // This rank's share [N r / size, N (r + 1) / size) of N = total rows.
-GasSlice slice_of(const h5::Location& gas, hsize_t total, const IoRanks& ranks) {
+GasSlice slice_of(const h5::Location& gas, hsize_t total, const Ranks& ranks) {
   const RowRange share = even_share(total, ranks.rank(), ranks.size());
   return GasSlice{gas, share.first, share.count, total, {}};
 }
@@ -122,7 +122,7 @@ void read_ids(GasSlice& s, const IcHeader& header) {
 }
 
 // Collective: duplicates are looked for in all slices together (parallel_order.hpp).
-void check_unique(const GasSlice& s, const IoRanks& ranks) {
+void check_unique(const GasSlice& s, const Ranks& ranks) {
   if (const auto dup = IdOrder(s.ids, ranks).smallest_duplicate())
     fail(s.gas.file, s.gas.child("ParticleIDs"), fmt::format("duplicate particle ID {}", *dup));
 }
@@ -165,7 +165,7 @@ void read_smoothing_length(const GasSlice& s, InitialConditions& ic) {
 // Each dataset is one step agreed by all ranks, so the error reported is that of the first bad
 // dataset and, in it, of the lowest rank: the one a serial read reports.
 void read_gas(const h5::Location& root, const IcHeader& header, InitialConditions& ic,
-              const IoRanks& ranks) {
+              const Ranks& ranks) {
   h5::Group group;
   GasSlice s;
   ranks.all_or_none([&] {
@@ -187,7 +187,7 @@ void read_gas(const h5::Location& root, const IcHeader& header, InitialCondition
   ranks.all_or_none([&] { read_smoothing_length(s, ic); });
 }
 
-InitialConditions read_hdf5(const std::string& resolved, const IoRanks& ranks) {
+InitialConditions read_hdf5(const std::string& resolved, const Ranks& ranks) {
   InitialConditions ic;
   ic.file = resolved;
   h5::File file;
@@ -205,7 +205,7 @@ InitialConditions read_hdf5(const std::string& resolved, const IoRanks& ranks) {
 
 // A GADGET binary file is read whole by every rank, which then keeps its slice.
 InitialConditions read_binary(const std::string& resolved, GadgetBinaryLayout layout,
-                              const IoRanks& ranks) {
+                              const Ranks& ranks) {
   InitialConditions ic;
   ranks.all_or_none([&] { ic = read_gadget_binary(resolved, layout); });
   Particles& p = ic.particles;
@@ -221,7 +221,7 @@ InitialConditions read_binary(const std::string& resolved, GadgetBinaryLayout la
   return ic;
 }
 
-InitialConditions read_slices(const std::string& path, const IoRanks& ranks) {
+InitialConditions read_slices(const std::string& path, const Ranks& ranks) {
   const h5::QuietErrors quiet;
   std::string resolved;
   std::optional<GadgetBinaryLayout> layout;
@@ -235,11 +235,11 @@ InitialConditions read_slices(const std::string& path, const IoRanks& ranks) {
 }  // namespace
 
 InitialConditions read_initial_conditions(const std::string& path) {
-  return read_slices(path, IoRanks());
+  return read_slices(path, Ranks());
 }
 
 InitialConditions read_initial_conditions(const std::string& path, MPI_Comm comm) {
-  return read_slices(path, IoRanks(comm));
+  return read_slices(path, Ranks(comm));
 }
 
 }  // namespace psph

@@ -44,23 +44,11 @@ std::vector<std::uint64_t> regular_samples(const std::vector<std::uint64_t>& sor
   return samples;
 }
 
-std::vector<int> displacements(const std::vector<int>& counts) {
-  std::vector<int> displs(counts.size(), 0);
-  std::partial_sum(counts.begin(), counts.end() - 1, displs.begin() + 1);
-  return displs;
-}
-
 // size - 1 splitters s: rank d receives the IDs x with s[d - 1] <= x < s[d].
 std::vector<std::uint64_t> choose_splitters(const std::vector<std::uint64_t>& samples,
-                                            const IoRanks& ranks) {
+                                            const Ranks& ranks) {
   const int size = ranks.size();
-  const int mine = static_cast<int>(samples.size());
-  std::vector<int> counts(size);
-  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, ranks.comm());
-  const std::vector<int> displs = displacements(counts);
-  std::vector<std::uint64_t> all(static_cast<std::size_t>(displs.back() + counts.back()));
-  MPI_Allgatherv(samples.data(), mine, MPI_UINT64_T, all.data(), counts.data(), displs.data(),
-                 MPI_UINT64_T, ranks.comm());
+  std::vector<std::uint64_t> all = ranks.all_gather(std::span<const std::uint64_t>(samples));
   std::sort(all.begin(), all.end());
   std::vector<std::uint64_t> splitters(size - 1, 0);
   for (int d = 1; d < size && !all.empty(); ++d) splitters[d - 1] = all[d * all.size() / size];
@@ -91,7 +79,7 @@ void check_mpi_count(std::uint64_t n, const char* what) {
 
 }  // namespace
 
-IdOrder::IdOrder(std::span<const std::uint64_t> ids, const IoRanks& ranks) : ranks_(ranks) {
+IdOrder::IdOrder(std::span<const std::uint64_t> ids, const Ranks& ranks) : ranks_(ranks) {
   send_order_ = sorted_order(ids);
   std::vector<std::uint64_t> sorted(ids.size());
   for (std::size_t k = 0; k < ids.size(); ++k) sorted[k] = ids[send_order_[k]];
@@ -105,18 +93,13 @@ IdOrder::IdOrder(std::span<const std::uint64_t> ids, const IoRanks& ranks) : ran
   ranks.all_or_none([&] { check_mpi_count(ids.size(), "send"); });
   const std::uint64_t stride = sampling_stride(total_, ranks.size());
   send_counts_ = destination_counts(sorted, choose_splitters(regular_samples(sorted, stride), ranks));
-  recv_counts_.resize(send_counts_.size());
-  MPI_Alltoall(send_counts_.data(), 1, MPI_INT, recv_counts_.data(), 1, MPI_INT, ranks.comm());
+  recv_counts_ = ranks.all_to_all_each(std::span<const int>(send_counts_));
   ranks.all_or_none([&] {
     check_mpi_count(std::accumulate(recv_counts_.begin(), recv_counts_.end(), std::uint64_t{0}),
                     "receive");
   });
-  send_displs_ = displacements(send_counts_);
-  recv_displs_ = displacements(recv_counts_);
-  std::vector<std::uint64_t> received(std::accumulate(recv_counts_.begin(), recv_counts_.end(), 0));
-  MPI_Alltoallv(sorted.data(), send_counts_.data(), send_displs_.data(), MPI_UINT64_T,
-                received.data(), recv_counts_.data(), recv_displs_.data(), MPI_UINT64_T,
-                ranks.comm());
+  const std::vector<std::uint64_t> received =
+      ranks.all_to_all(std::span<const std::uint64_t>(sorted), send_counts_, recv_counts_);
   held_order_ = sorted_order(received);
   ids_.resize(received.size());
   for (std::size_t k = 0; k < ids_.size(); ++k) ids_[k] = received[held_order_[k]];
@@ -124,24 +107,23 @@ IdOrder::IdOrder(std::span<const std::uint64_t> ids, const IoRanks& ranks) : ran
 }
 
 template <class T>
-std::vector<T> IdOrder::exchange(std::span<const T> values, MPI_Datatype type) const {
+std::vector<T> IdOrder::exchange(std::span<const T> values) const {
   std::vector<T> packed(values.size());
   for (std::size_t k = 0; k < packed.size(); ++k) packed[k] = values[send_order_[k]];
   if (ranks_.size() == 1) return packed;
-  std::vector<T> received(held_order_.size());
-  MPI_Alltoallv(packed.data(), send_counts_.data(), send_displs_.data(), type, received.data(),
-                recv_counts_.data(), recv_displs_.data(), type, ranks_.comm());
+  const std::vector<T> received =
+      ranks_.all_to_all(std::span<const T>(packed), send_counts_, recv_counts_);
   std::vector<T> held(received.size());
   for (std::size_t k = 0; k < held.size(); ++k) held[k] = received[held_order_[k]];
   return held;
 }
 
 std::vector<double> IdOrder::apply(std::span<const double> values) const {
-  return exchange(values, MPI_DOUBLE);
+  return exchange(values);
 }
 
 std::vector<std::uint64_t> IdOrder::apply(std::span<const std::uint64_t> values) const {
-  return exchange(values, MPI_UINT64_T);
+  return exchange(values);
 }
 
 // Equal IDs always go to the same rank (the destination depends on the value alone), so every

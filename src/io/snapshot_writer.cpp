@@ -14,7 +14,7 @@
 #include "psph/io/hdf5_handle.hpp"
 #include "psph/io/hdf5_mpio.hpp"
 #include "psph/io/hdf5_write.hpp"
-#include "psph/io/io_ranks.hpp"
+#include "psph/ranks/ranks.hpp"
 #include "psph/io/parallel_order.hpp"
 #include "psph/io/row_range.hpp"
 #include "psph/io/snapshot_fields.hpp"
@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 struct Part {
   fs::path final_name, temporary;
   RowRange rows;                   // its rows of the ParticleIDs order
-  std::optional<IoRanks> writers;  // the ranks holding some of them; nullopt: not this rank
+  std::optional<Ranks> writers;  // the ranks holding some of them; nullopt: not this rank
   h5::File file;
   h5::Group gas;  // its /PartType0 while the datasets are written
   h5::PropertyList transfer;
@@ -48,7 +48,7 @@ struct Column {
 
 // Collective: the files of the snapshot, each with the ranks that write it (those holding some of
 // its rows; rank 0 for a file without particles).
-std::vector<Part> plan_parts(const fs::path& path, const IdOrder& order, const IoRanks& ranks,
+std::vector<Part> plan_parts(const fs::path& path, const IdOrder& order, const Ranks& ranks,
                              int num_files) {
   const RowRange mine{order.first(), order.size()};
   const auto root_pid = ranks.from_root(static_cast<std::uint64_t>(::getpid()));
@@ -67,7 +67,7 @@ std::vector<Part> plan_parts(const fs::path& path, const IdOrder& order, const I
 // One step of the write, agreed by all ranks: write(part) for each file this rank writes, then
 // hook(object) once per file. The first exception is rethrown only after every file had its
 // turn, so that no rank skips a collective call on another file.
-void step(std::vector<Part>& parts, const IoRanks& ranks, const std::string& object,
+void step(std::vector<Part>& parts, const Ranks& ranks, const std::string& object,
           const SnapshotWriteHook& hook, const std::function<void(Part&)>& write) {
   ranks.all_or_none([&] {
     std::exception_ptr first;
@@ -153,7 +153,7 @@ void create_file(Part& part) {
   part.transfer = h5::data_transfer(*part.writers);
 }
 
-void write_groups(std::vector<Part>& parts, const IoRanks& ranks, std::uint64_t total,
+void write_groups(std::vector<Part>& parts, const Ranks& ranks, std::uint64_t total,
                   const SnapshotInfo& info, const SnapshotWriteHook& hook) {
   for (const SnapshotGroup& g : snapshot_layout(info.format).groups) {
     step(parts, ranks, std::string("/") + g.name, hook, [&](Part& part) {
@@ -165,7 +165,7 @@ void write_groups(std::vector<Part>& parts, const IoRanks& ranks, std::uint64_t 
   }
 }
 
-void write_gas(std::vector<Part>& parts, const IoRanks& ranks, const Particles& p, std::size_t n,
+void write_gas(std::vector<Part>& parts, const Ranks& ranks, const Particles& p, std::size_t n,
                const IdOrder& order, const SnapshotInfo& info, const SnapshotWriteHook& hook) {
   step(parts, ranks, "", hook,
        [&](Part& part) { part.gas = h5::create_group(part.root(), "PartType0"); });
@@ -204,7 +204,7 @@ void move_into_place(const fs::path& from, const fs::path& to) {
 // Rank 0 renames the finished files, the .0 file last, so that a reader who finds it finds the
 // whole snapshot. If a rename fails, the files already renamed are removed: a set mixing two
 // snapshots would be worse than none.
-void publish(const std::vector<Part>& parts, const IoRanks& ranks) {
+void publish(const std::vector<Part>& parts, const Ranks& ranks) {
   ranks.all_or_none([&] {
     if (!ranks.is_root()) return;
     std::size_t k = parts.size();
@@ -221,7 +221,7 @@ void publish(const std::vector<Part>& parts, const IoRanks& ranks) {
 
 // After a failure agreed by all ranks: close what is open (collective, in file order on every
 // rank), then rank 0 removes the temporary files.
-void abandon(std::vector<Part>& parts, const IoRanks& ranks) {
+void abandon(std::vector<Part>& parts, const Ranks& ranks) {
   for (Part& part : parts) {
     part.gas.close();
     part.file.close();
@@ -233,7 +233,7 @@ void abandon(std::vector<Part>& parts, const IoRanks& ranks) {
 }
 
 void write_parts(const fs::path& path, const Particles& p, std::size_t n, const SnapshotInfo& info,
-                 const IoRanks& ranks, int num_files, const SnapshotWriteHook& hook) {
+                 const Ranks& ranks, int num_files, const SnapshotWriteHook& hook) {
   const h5::QuietErrors quiet;
   if (num_files < 1)
     throw RunError(path.string() + ": NumFilesPerSnapshot = " + std::to_string(num_files) +
@@ -262,12 +262,12 @@ void write_parts(const fs::path& path, const Particles& p, std::size_t n, const 
 void write_snapshot(const fs::path& path, const Particles& owned, std::size_t n_owned,
                     const SnapshotInfo& info, MPI_Comm comm, int num_files,
                     const SnapshotWriteHook& after_each_object) {
-  write_parts(path, owned, n_owned, info, IoRanks(comm), num_files, after_each_object);
+  write_parts(path, owned, n_owned, info, Ranks(comm), num_files, after_each_object);
 }
 
 void write_snapshot(const fs::path& path, const Particles& p, const SnapshotInfo& info,
                     const SnapshotWriteHook& after_each_object) {
-  write_parts(path, p, p.size(), info, IoRanks(), 1, after_each_object);
+  write_parts(path, p, p.size(), info, Ranks(), 1, after_each_object);
 }
 
 }  // namespace psph

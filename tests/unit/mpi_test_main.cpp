@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "psph/app/mpi_io_components.hpp"
+#include "psph/ranks/mpi_session.hpp"
 
 namespace {
 
@@ -27,17 +27,13 @@ class FailuresOnly : public ::testing::EmptyTestEventListener {
 }  // namespace
 
 int main(int argc, char** argv) {
-  psph::choose_mpi_io_components();  // as psph itself does
-  MPI_Init(&argc, &argv);
+  const psph::MpiSession mpi(argc, argv);  // as psph itself starts MPI
   ::testing::InitGoogleTest(&argc, argv);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int rank = mpi.world_rank();
   if (rank != 0) {
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
     listeners.Append(new FailuresOnly(rank));
   }
-  const int status = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return status;
+  return RUN_ALL_TESTS();
 }

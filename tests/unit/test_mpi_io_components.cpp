@@ -1,4 +1,4 @@
-// choose_mpi_io_components (app/mpi_io_components.hpp): psph asks for ROMIO unless the user chose
+// choose_mpi_io_components (ranks/mpi_io_components.hpp): psph asks for ROMIO unless the user chose
 // Open MPI's io or sharedfp components, whose choice is left as it is.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "psph/app/mpi_io_components.hpp"
+#include "psph/ranks/mpi_io_components.hpp"
 
 namespace psph {
 namespace {

@@ -20,7 +20,7 @@
 
 #include "psph/core/error.hpp"
 #include "psph/io/initial_conditions.hpp"
-#include "psph/io/io_ranks.hpp"
+#include "psph/ranks/ranks.hpp"
 #include "psph/io/parallel_order.hpp"
 #include "psph/io/snapshot_files.hpp"
 #include "psph/io/snapshot_writer.hpp"
@@ -203,7 +203,7 @@ TEST_F(ParallelIo, IdOrderGivesEachRankAContiguousRunOfTheSortedIds) {
   const Particles all = global_particles(5000, 1);
   std::size_t n = 0;
   const Particles mine = owned_part(all, 0, n);
-  const IoRanks ranks(MPI_COMM_WORLD);
+  const Ranks ranks(MPI_COMM_WORLD);
   const IdOrder order(mine.id, ranks);
   EXPECT_TRUE(std::is_sorted(order.ids().begin(), order.ids().end()));
   EXPECT_EQ(order.total(), all.size());
@@ -229,7 +229,7 @@ TEST_F(ParallelIo, IdOrderFindsTheSmallestDuplicateAcrossRanks) {
   const int r = world_rank();
   std::vector<std::uint64_t> ids{10u * r + 2, 10u * r, 10u * r + 1};
   if (r == world_size() - 1) ids.insert(ids.end(), {10, 7, 7});
-  const IdOrder order(ids, IoRanks(MPI_COMM_WORLD));
+  const IdOrder order(ids, Ranks(MPI_COMM_WORLD));
   ASSERT_TRUE(order.smallest_duplicate());
   EXPECT_EQ(*order.smallest_duplicate(), 7u);  // 7 twice on the last rank; 10 twice if size > 1
 }

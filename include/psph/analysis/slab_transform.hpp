@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "psph/analysis/grid_deposition.hpp"
+#include "psph/ranks/ranks.hpp"
 
 namespace psph {
 
@@ -49,7 +50,7 @@ class SlabTransform {
   int owner_of_plane(int plane) const;
 
   int n_;
-  MPI_Comm comm_;
+  Ranks ranks_;
   int first_ = 0, planes_ = 0;
   std::size_t pad_;                // 2 (N/2 + 1) reals per row
   std::vector<int> slabs_;         // every rank's (first plane, planes)

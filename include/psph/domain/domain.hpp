@@ -1,5 +1,6 @@
 #pragma once
-// The domain layer: the only place that talks to MPI (docs/architecture.md, "Parallelism").
+// The domain layer: what the physics code knows of the ranks (docs/architecture.md,
+// "Parallelism"); its collectives go through the ranks layer (ranks/ranks.hpp).
 // Each rank owns the particles of one contiguous segment of the Peano-Hilbert key order, chosen
 // for equal cost (decompose), at indices [0, owned()) of its arrays; behind them, at
 // [owned(), owned() + ghosts()), it holds ghost copies of the other ranks' particles that can
@@ -21,7 +22,7 @@
 #include "psph/domain/domain_state.hpp"
 #include "psph/domain/exchange.hpp"
 #include "psph/domain/halo.hpp"
-#include "psph/io/io_ranks.hpp"
+#include "psph/ranks/ranks.hpp"
 #include "psph/timestep/particle_steps.hpp"
 
 namespace psph {
@@ -48,8 +49,9 @@ class Domain : public Reductions {
   int rank() const { return rank_; }
   int num_ranks() const { return size_; }
   bool is_root() const { return rank_ == 0; }
-  // For collective I/O only (IC reader, snapshot writer); physics code never needs it.
-  MPI_Comm comm() const { return comm_; }
+  // For collective I/O only (IC reader, snapshot writer, spectra); physics code never needs it.
+  MPI_Comm comm() const { return ranks_.comm(); }
+  const Ranks& ranks() const { return ranks_; }
 
   // --- decomposition ---
   // Moves every particle (with its step state) to the rank whose Peano-Hilbert segment holds it,
@@ -82,7 +84,7 @@ class Domain : public Reductions {
   template <class T>
   void update_ghosts(std::initializer_list<std::vector<T>*> fields) {
     const std::uint64_t before = halo_.volume().update_bytes;
-    halo_.update(comm_, fields);
+    halo_.update(ranks_, fields);
     counters_.ghost_update_bytes += halo_.volume().update_bytes - before;
   }
   // The same for the owned particles i with flags[i] only.
@@ -90,7 +92,7 @@ class Domain : public Reductions {
   void update_ghosts(std::initializer_list<std::vector<T>*> fields,
                      const std::vector<std::uint8_t>& flags) {
     const std::uint64_t before = halo_.volume().update_bytes;
-    halo_.update_flagged(comm_, fields, flags);
+    halo_.update_flagged(ranks_, fields, flags);
     counters_.ghost_update_bytes += halo_.volume().update_bytes - before;
   }
   // After a density loop whose neighbour searches reached at most search_radius from this rank's
@@ -127,8 +129,7 @@ class Domain : public Reductions {
   void set_exchange_fault(std::optional<ExchangeFault> fault) { fault_ = fault; }
 
  private:
-  MPI_Comm comm_;
-  IoRanks ranks_;  // the same ranks, for agreeing on a failure (collectively)
+  Ranks ranks_;
   int rank_ = 0;
   int size_ = 1;
   DomainOptions options_;

@@ -4,13 +4,12 @@
 // a mass checksum of the block it sends, the receiver verifies the block, and the global count and
 // checksum after the exchange must equal those before. The checksum is the sum modulo 2^64 of the
 // masses' bit patterns: exact and independent of the order, unlike a floating-point mass total.
-#include <mpi.h>
-
 #include <cstdint>
 #include <optional>
 #include <span>
 
 #include "psph/core/particles.hpp"
+#include "psph/ranks/ranks.hpp"
 #include "psph/timestep/particle_steps.hpp"
 
 namespace psph {
@@ -32,7 +31,7 @@ struct ExchangeVolume {
 // hold this rank's particles: the blocks of ranks 0, 1, ... in turn, each in its sender's order.
 // Collective. Throws RunError on every rank, naming the sending and receiving ranks, if a block
 // or the global count or mass differs from what was sent.
-ExchangeVolume exchange_particles(MPI_Comm comm, Particles& p, ParticleSteps& steps,
+ExchangeVolume exchange_particles(const Ranks& ranks, Particles& p, ParticleSteps& steps,
                                   std::span<const int> dest,
                                   const std::optional<ExchangeFault>& fault = {});
 

@@ -14,8 +14,6 @@
 // state changed otherwise (update_changed: kicked, woken), and the reach of the build includes a
 // skin of 2 * skin, so the criterion above still holds for the current positions while no
 // particle has moved more than skin since the build (displacement()).
-#include <mpi.h>
-
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -27,6 +25,7 @@
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/domain/domain_state.hpp"
+#include "psph/ranks/ranks.hpp"
 #include "psph/timestep/particle_steps.hpp"
 
 namespace psph {
@@ -43,7 +42,7 @@ class Halo {
  public:
   // p and steps hold this rank's particles at [0, p.size()); ghosts are appended. The skin is
   // skin_fraction times the largest h of all ranks. Collective.
-  void build(MPI_Comm comm, Particles& p, ParticleSteps& steps, const Box& box, double margin,
+  void build(const Ranks& ranks, Particles& p, ParticleSteps& steps, const Box& box, double margin,
              double skin_fraction);
   bool built() const { return built_; }
   // The largest distance an owned particle has moved since the build, and the skin allowed.
@@ -68,22 +67,23 @@ class Halo {
 
   // Copies the owned values of each field to the ghosts of the other ranks. Collective.
   template <class T>
-  void update(MPI_Comm comm, std::initializer_list<std::vector<T>*> fields);
+  void update(const Ranks& ranks, std::initializer_list<std::vector<T>*> fields);
   // The same for the owned particles i with flags[i] only (the others' ghosts keep their values).
   template <class T>
-  void update_flagged(MPI_Comm comm, std::initializer_list<std::vector<T>*> fields,
+  void update_flagged(const Ranks& ranks, std::initializer_list<std::vector<T>*> fields,
                       const std::vector<std::uint8_t>& flags);
   // Sends the whole record of every owned particle i with changed[i] to the ranks holding it as
   // a ghost. Collective.
-  void update_changed(MPI_Comm comm, Particles& p, ParticleSteps& steps,
+  void update_changed(const Ranks& ranks, Particles& p, ParticleSteps& steps,
                       const std::vector<std::uint8_t>& changed);
 
  private:
-  void exchange_bytes(MPI_Comm comm, std::size_t bytes_per_particle,
+  std::vector<int> send_counts() const;  // owned particles sent to each rank
+  void exchange_bytes(const Ranks& ranks, std::size_t bytes_per_particle,
                       const std::vector<std::byte>& out, std::vector<std::byte>& in);
   // Per destination rank a block of (slot in its send list, payload) entries of `entry` bytes;
   // returns the received entries in source-rank order and their ghost indices.
-  std::vector<std::byte> exchange_entries(MPI_Comm comm,
+  std::vector<std::byte> exchange_entries(const Ranks& ranks,
                                           const std::vector<std::vector<std::byte>>& out,
                                           std::size_t entry, std::vector<std::size_t>& ghost) const;
 
@@ -100,7 +100,7 @@ class Halo {
 };
 
 template <class T>
-void Halo::update(MPI_Comm comm, std::initializer_list<std::vector<T>*> fields) {
+void Halo::update(const Ranks& ranks, std::initializer_list<std::vector<T>*> fields) {
   if (send_.size() <= 1) return;
   const std::size_t width = fields.size() * sizeof(T);
   std::size_t total = 0;
@@ -110,7 +110,7 @@ void Halo::update(MPI_Comm comm, std::initializer_list<std::vector<T>*> fields) 
   for (const auto& list : send_)
     for (const std::vector<T>* f : fields)
       for (const std::uint32_t i : list) std::memcpy(o, &(*f)[i], sizeof(T)), o += sizeof(T);
-  exchange_bytes(comm, width, out, in);
+  exchange_bytes(ranks, width, out, in);
   const std::byte* g = in.data();
   std::size_t first = owned_;
   for (const int count : recv_counts_) {
@@ -122,7 +122,7 @@ void Halo::update(MPI_Comm comm, std::initializer_list<std::vector<T>*> fields) 
 }
 
 template <class T>
-void Halo::update_flagged(MPI_Comm comm, std::initializer_list<std::vector<T>*> fields,
+void Halo::update_flagged(const Ranks& ranks, std::initializer_list<std::vector<T>*> fields,
                           const std::vector<std::uint8_t>& flags) {
   if (send_.size() <= 1) return;
   const std::size_t entry = sizeof(std::uint32_t) + fields.size() * sizeof(T);
@@ -137,7 +137,7 @@ void Halo::update_flagged(MPI_Comm comm, std::initializer_list<std::vector<T>*> 
       for (const std::vector<T>* f : fields) std::memcpy(o, &(*f)[i], sizeof(T)), o += sizeof(T);
     }
   std::vector<std::size_t> ghost;
-  const std::vector<std::byte> in = exchange_entries(comm, out, entry, ghost);
+  const std::vector<std::byte> in = exchange_entries(ranks, out, entry, ghost);
   for (std::size_t n = 0; n < ghost.size(); ++n) {
     const std::byte* g = in.data() + n * entry + sizeof(std::uint32_t);
     for (std::vector<T>* f : fields) std::memcpy(&(*f)[ghost[n]], g, sizeof(T)), g += sizeof(T);

@@ -4,13 +4,12 @@
 // segment that is not an octree cell, e.g. one of 3 ranks, is L-shaped or worse, and one box
 // around it would cover much empty space and import needless ghosts), its overall box, its
 // largest h and its particle count. Every owned particle lies in one of the boxes.
-#include <mpi.h>
-
 #include <array>
 #include <vector>
 
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
+#include "psph/ranks/ranks.hpp"
 
 namespace psph {
 
@@ -43,6 +42,6 @@ struct RankExtent {
 RankExtent rank_extent(const Particles& p, std::size_t n);
 
 // Every rank's extent, on every rank (collective).
-std::vector<RankExtent> all_rank_extents(MPI_Comm comm, const RankExtent& mine);
+std::vector<RankExtent> all_rank_extents(const Ranks& ranks, const RankExtent& mine);
 
 }  // namespace psph

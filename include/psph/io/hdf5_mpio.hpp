@@ -4,7 +4,7 @@
 #include <hdf5.h>
 
 #include "psph/io/hdf5_handle.hpp"
-#include "psph/io/io_ranks.hpp"
+#include "psph/ranks/ranks.hpp"
 
 namespace psph::h5 {
 
@@ -12,10 +12,10 @@ using PropertyList = Handle<H5Pclose>;
 
 // File access: MPI-IO on ranks.comm() with collective metadata writes; without MPI, the default
 // (POSIX) driver. Throws psph::RunError if HDF5 refuses.
-PropertyList file_access(const IoRanks& ranks);
+PropertyList file_access(const Ranks& ranks);
 
 // Data transfer: collective MPI-IO (every rank of the file calls H5Dwrite, with or without rows);
 // without MPI, the default.
-PropertyList data_transfer(const IoRanks& ranks);
+PropertyList data_transfer(const Ranks& ranks);
 
 }  // namespace psph::h5

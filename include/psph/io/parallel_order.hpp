@@ -1,6 +1,6 @@
 #pragma once
 // Global ParticleIDs order across ranks, by an MPI sample sort: every rank sorts its IDs, regular
-// samples of all of them choose size - 1 splitters, and one MPI_Alltoallv per field moves each
+// samples of all of them choose size - 1 splitters, and one all-to-all exchange per field moves each
 // particle to the rank of its splitter interval. Afterwards rank r holds a contiguous run of the
 // sorted IDs, all below those of rank r + 1, so that [first(), first() + size()) is its share of
 // the global order whatever the rank count. Balance: every rank samples the middle of each
@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-#include "psph/io/io_ranks.hpp"
+#include "psph/ranks/ranks.hpp"
 
 namespace psph {
 
@@ -21,7 +21,7 @@ class IdOrder {
  public:
   // Collective. ids: the IDs of this rank's particles, in any order. Throws psph::RunError when a
   // rank would send or receive 2^31 particles or more (MPI's int counts).
-  IdOrder(std::span<const std::uint64_t> ids, const IoRanks& ranks);
+  IdOrder(std::span<const std::uint64_t> ids, const Ranks& ranks);
 
   std::size_t size() const { return ids_.size(); }  // particles held here after the exchange
   std::uint64_t first() const { return first_; }    // global position of the first of them
@@ -38,11 +38,11 @@ class IdOrder {
 
  private:
   template <class T>
-  std::vector<T> exchange(std::span<const T> values, MPI_Datatype type) const;
+  std::vector<T> exchange(std::span<const T> values) const;
 
-  IoRanks ranks_;
+  Ranks ranks_;
   std::vector<std::size_t> send_order_;  // local indices, by destination rank, each run by ID
-  std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;
+  std::vector<int> send_counts_, recv_counts_;
   std::vector<std::size_t> held_order_;  // received position of each held particle, by ID
   std::vector<std::uint64_t> ids_;
   std::uint64_t first_ = 0;

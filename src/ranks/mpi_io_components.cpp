@@ -1,4 +1,4 @@
-#include "psph/app/mpi_io_components.hpp"
+#include "psph/ranks/mpi_io_components.hpp"
 
 #include <cstdlib>
 
