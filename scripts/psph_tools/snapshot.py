@@ -1,7 +1,7 @@
 """Load a psph (GADGET-HDF5) snapshot or IC file into numpy arrays.
 
 Reads /Header (Time, BoxSize), /PartType0 (Coordinates, Velocities, ParticleIDs, Masses,
-InternalEnergy and, when present, Density, Pressure, Entropy, SmoothingLength), /Units
+InternalEnergy and, when present, Density, Pressure, Entropy, SmoothingLength, Potential), /Units
 (UnitLength_in_cm, UnitMass_in_g, UnitVelocity_in_cm_per_s; GADGET's defaults when absent, as in
 IC files), the /Parameters attributes and the adiabatic index from /HydroScheme (None when
 absent).
@@ -15,7 +15,7 @@ import numpy as np
 from psph_tools.units import GADGET_UNITS, UnitSystem
 
 OPTIONAL_FIELDS = {"density": "Density", "pressure": "Pressure", "entropy": "Entropy",
-                   "h": "SmoothingLength"}
+                   "h": "SmoothingLength", "potential": "Potential"}
 
 
 @dataclass
@@ -34,6 +34,7 @@ class Snapshot:
     pressure: np.ndarray | None = None
     entropy: np.ndarray | None = None
     h: np.ndarray | None = None  # kernel support radius
+    potential: np.ndarray | None = None  # gravitational potential per unit mass (SelfGravity 1)
     gamma: float | None = None  # /HydroScheme "Adiabatic index"
     parameters: dict = field(default_factory=dict)
 

@@ -11,10 +11,10 @@ namespace psph {
 
 namespace {
 
-// The 15 columns of a row (docs/conservation.md): time E_tot E_kin E_th px py pz Lx Ly Lz
-// S_tot step dt E_in E_out.
+// The 16 columns of a row (docs/conservation.md): time E_tot E_kin E_th px py pz Lx Ly Lz
+// S_tot step dt E_in E_out E_pot.
 std::optional<ConservationRow> parse_row(std::string_view line) {
-  std::array<double, 15> v{};
+  std::array<double, 16> v{};
   long step = 0;
   const char* at = line.data();
   const char* const end = line.data() + line.size();
@@ -31,6 +31,7 @@ std::optional<ConservationRow> parse_row(std::string_view line) {
   row.totals.angular_momentum = {v[7], v[8], v[9]};
   row.totals.entropy = v[10];
   row.exchange = {v[13], v[14]};
+  row.totals.potential = v[15];
   return row;
 }
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <system_error>
 
+#include "psph/app/gravity_config_from_params.hpp"
 #include "psph/app/particle_totals.hpp"
 #include "psph/app/restart_compatibility.hpp"
 #include "psph/app/restart_set.hpp"
@@ -80,6 +81,7 @@ RunEnd run_from_ics(const params::ParamSet& params, Domain& domain) {
   RunSetup setup;
   guarded("reading the initial conditions", [&] {
     domain.collectively([&] {
+      check_gravity_params(params, domain.num_ranks());
       ic = read_ics(params, domain);
       setup = make_run_setup(params, ic);
       check_inside_box(ic.particles, setup.box, ic.file);
@@ -101,6 +103,7 @@ RunEnd run_from_ics(const params::ParamSet& params, Domain& domain) {
 RestartSet read_restart(const params::ParamSet& params, const Domain& domain, RunSetup& setup) {
   RestartSet set;
   domain.collectively([&] {
+    check_gravity_params(params, domain.num_ranks());
     set = read_restart_set(find_restart_set(params.text("OutputDir")), domain.rank(),
                            domain.num_ranks());
     check_restart_compatible(params, set);

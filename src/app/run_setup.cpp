@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "psph/app/driving_config_from_params.hpp"
+#include "psph/app/gravity_config_from_params.hpp"
 #include "psph/app/hydro_config_from_params.hpp"
 #include "psph/core/error.hpp"
 
@@ -69,6 +70,7 @@ RunSetup make_run_setup(const params::ParamSet& params, const Box& box) {
   s.box = box;
   s.hydro = hydro_config_from_params(params);
   s.driving = driving_config_from_params(params, box);
+  s.gravity = gravity_config_from_params(params, s.units);
   s.output_dir = params.text("OutputDir");
   s.snapshot_base = params.text("SnapshotFileBase");
   s.time_begin = params.real("TimeBegin");

@@ -54,6 +54,7 @@ Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t t
       hydro_(make_hydro_solver(setup.hydro)),
       total_particles_(total) {
   if (setup.driving.on()) driving_.emplace(setup.driving, setup.box, setup.time_begin);
+  if (setup.gravity.on) gravity_.emplace(setup.gravity, setup.box);
 }
 
 Simulation::Simulation(const RunSetup& setup, InitialConditions ic, Domain& domain)
@@ -205,6 +206,7 @@ void Simulation::force_phase(const std::vector<std::uint32_t>& owned) {
   timers_.time("force", [&] {
     domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned); });
   });
+  if (gravity_) timers_.time("gravity", [&] { gravity_->add_accelerations(p_, owned); });
   if (driving_)
     timers_.time("driving", [&] {
       driving_->advance_to(time_);
@@ -354,6 +356,7 @@ void Simulation::write_snapshot() {
     info.parameters = setup_.params->used();
     info.evolved = evolved_variable(setup_.hydro.formulation);
     info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
+    info.write_potential = gravity_.has_value();
     domain_.collectively([&] {
       psph::write_snapshot(setup_.output_dir / name, p_, domain_.owned(), info, domain_.comm(),
                            static_cast<int>(setup_.params->integer("NumFilesPerSnapshot")));
@@ -369,8 +372,9 @@ void Simulation::write_snapshot() {
 }
 
 void Simulation::log_step(double dt) {
-  const ConservedTotals totals =
-      summed_over_ranks(conserved_totals(p_, setup_.hydro, domain_.owned()), domain_);
+  ConservedTotals local = conserved_totals(p_, setup_.hydro, domain_.owned());
+  if (gravity_) local.potential = gravity::SelfGravity::potential_energy(p_, domain_.owned());
+  const ConservedTotals totals = summed_over_ranks(local, domain_);
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
   log_->append(step_, time_, dt, totals, {.in = energy_in_, .out = 0.0});

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "psph/gravity/multipole.hpp"
 #include "psph/gravity/softened_pair.hpp"
@@ -85,34 +88,54 @@ Field walk(const GravityTree& tree, const Target& t, const GravityOptions& o) {
   return f;
 }
 
+// Targets as (tree position, result row), in tree order: neighbouring walks share the cache.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> targets_in_tree_order(
+    const GravityTree& tree, std::span<const std::uint32_t> targets) {
+  const auto order = tree.order();
+  std::vector<std::uint32_t> position(order.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) position[order[k]] = k;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> walks(targets.size());
+  for (std::uint32_t row = 0; row < targets.size(); ++row) {
+    if (targets[row] >= order.size())
+      throw std::invalid_argument("tree_gravity: target index beyond the tree's particles");
+    walks[row] = {position[targets[row]], row};
+  }
+  std::sort(walks.begin(), walks.end());
+  return walks;
+}
+
 }  // namespace
 
 GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& options,
                            std::span<const double> old_acc_magnitude) {
-  const std::size_t n = tree.size();
-  if (!old_acc_magnitude.empty() && old_acc_magnitude.size() != n)
+  std::vector<std::uint32_t> all(tree.size());
+  std::iota(all.begin(), all.end(), 0u);
+  return tree_gravity(tree, options, old_acc_magnitude, all);
+}
+
+GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& options,
+                           std::span<const double> old_acc_magnitude,
+                           std::span<const std::uint32_t> targets) {
+  if (!old_acc_magnitude.empty() && old_acc_magnitude.size() != tree.size())
     throw std::invalid_argument("tree_gravity: old accelerations differ in length from the tree");
   const bool relative =
       options.criterion == OpeningCriterion::relative && !old_acc_magnitude.empty();
-  const auto order = tree.order();
+  const auto walks = targets_in_tree_order(tree, targets);
   const Vec3Field& pos = tree.positions();
   GravityResult out;
-  for (auto& a : out.acc) a.assign(n, 0.0);
-  out.potential.assign(n, 0.0);
+  for (auto& a : out.acc) a.assign(targets.size(), 0.0);
+  out.potential.assign(targets.size(), 0.0);
   std::uint64_t node_count = 0, particle_count = 0;
-  const auto num = static_cast<std::int64_t>(n);
+  const auto num = static_cast<std::int64_t>(walks.size());
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : node_count, particle_count)
-  for (std::int64_t k = 0; k < num; ++k) {
-    const std::uint32_t i = order[k];
+  for (std::int64_t w = 0; w < num; ++w) {
+    const auto [k, row] = walks[w];
     const double threshold =
-        relative ? options.err_tol_force_acc * old_acc_magnitude[i] / options.g : 0.0;
-    const Target t{{pos[0][k], pos[1][k], pos[2][k]},
-                   static_cast<std::uint32_t>(k),
-                   tree.supports()[k],
-                   threshold};
+        relative ? options.err_tol_force_acc * old_acc_magnitude[targets[row]] / options.g : 0.0;
+    const Target t{{pos[0][k], pos[1][k], pos[2][k]}, k, tree.supports()[k], threshold};
     const Field f = walk(tree, t, options);
-    for (int a = 0; a < 3; ++a) out.acc[a][i] = f.acc[a];
-    out.potential[i] = f.potential;
+    for (int a = 0; a < 3; ++a) out.acc[a][row] = f.acc[a];
+    out.potential[row] = f.potential;
     node_count += f.nodes;
     particle_count += f.particles;
   }

@@ -68,12 +68,12 @@ ConservedTotals conserved_totals(const Particles& p, const HydroConfig& cfg, std
 }
 
 ConservedTotals summed_over_ranks(const ConservedTotals& local, const Reductions& reductions) {
-  const auto& [k, th, tot, mom, ang, s] = local;
-  std::array<double, 9> v{k, th, mom[0], mom[1], mom[2], ang[0], ang[1], ang[2], s};
+  const auto& [k, th, pot, tot, mom, ang, s] = local;
+  std::array<double, 10> v{k, th, mom[0], mom[1], mom[2], ang[0], ang[1], ang[2], s, pot};
   reductions.sum_each(v);
-  ConservedTotals t{.kinetic = v[0], .thermal = v[1], .total = v[0] + v[1],
-                    .momentum = {v[2], v[3], v[4]}, .angular_momentum = {v[5], v[6], v[7]},
-                    .entropy = v[8]};
+  ConservedTotals t{.kinetic = v[0], .thermal = v[1], .potential = v[9],
+                    .total = v[0] + v[1] + v[9], .momentum = {v[2], v[3], v[4]},
+                    .angular_momentum = {v[5], v[6], v[7]}, .entropy = v[8]};
   return t;
 }
 

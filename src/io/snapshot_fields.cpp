@@ -35,6 +35,9 @@ const std::array fields{
                   {1, -1, -3}, -1, "dA/dt", When::entropy_rate},
     SnapshotField{"RateOfChangeOfInternalEnergy", "RatesOfChangeOfInternalEnergy",
                   &Particles::dthermal_dt, {0, 2, -3}, 0, "du/dt", When::energy_rate},
+    SnapshotField{"Potential", "Potentials", &Particles::potential, {0, 2, -2}, 0,
+                  "gravitational potential per unit mass, without the self-energy",
+                  When::gravity},
 };
 
 }  // namespace
@@ -56,6 +59,7 @@ bool SnapshotField::wanted(const SnapshotInfo& info) const {
     case When::acceleration: return info.write_acceleration;
     case When::entropy_rate: return rate && info.evolved == ThermalVariable::entropy;
     case When::energy_rate: return rate && info.evolved == ThermalVariable::energy;
+    case When::gravity: return info.write_potential;
   }
   return false;
 }

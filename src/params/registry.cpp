@@ -120,7 +120,8 @@ void append_viscosity(std::vector<Spec>& t) {
 void append_output(std::vector<Spec>& t) {
   t.push_back({.name = "OutputAccelerations", .type = Type::flag, .unit = "",
                .presence = default_value("0"),
-               .doc = "1: also write the hydrodynamic accelerations into snapshots."});
+               .doc = "1: also write the accelerations (hydro, plus gravity and driving when "
+                      "on) into snapshots."});
   t.push_back({.name = "SnapshotFormat", .type = Type::choice, .unit = "",
                .presence = default_value("gadget"), .choices = snapshot_format_names(),
                .doc = "Snapshot layout: gadget (yt gadget_hdf5, pynbody) or swift (yt swift, "
@@ -155,7 +156,8 @@ void append_timesteps(std::vector<Spec>& t) {
   t.push_back({.name = "ErrTolIntAccuracy", .type = Type::real, .unit = "",
                .presence = default_value("0.025"), .min = above(0.0),
                .doc = "eta of the acceleration criterion dt = sqrt(2 eta h / a), a the "
-                      "acceleration magnitude and h the kernel support radius."});
+                      "acceleration magnitude and h the kernel support radius (with SelfGravity "
+                      "1: the Plummer-equivalent softening in place of h, as in GADGET-2)."});
   t.push_back({.name = "TimestepLimiter", .type = Type::flag, .unit = "",
                .presence = default_value("1"),
                .doc = "1: Durier & Dalla Vecchia (2012) limiter: steps within "
@@ -228,6 +230,33 @@ void append_turbulence_driving(std::vector<Spec>& t) {
                .doc = "Seed of GSL's MT19937 generator for the driving (the same on every rank)."});
 }
 
+void append_gravity(std::vector<Spec>& t) {
+  t.push_back({.name = "SelfGravity", .type = Type::flag, .unit = "",
+               .presence = default_value("0"),
+               .doc = "1: self-gravity of the gas by the tree (docs/gravity.md); open boxes "
+                      "(PeriodicBoundariesOn 0) on one MPI rank only, for now."});
+  t.push_back({.name = "GravityConstantInternal", .type = Type::real,
+               .unit = "internal length^3 / (mass time^2)", .presence = default_value("0"),
+               .min = at_least(0.0),
+               .doc = "G in internal units; 0: from the unit system, G_cgs UnitMass_in_g / "
+                      "(UnitLength_in_cm UnitVelocity_in_cm_per_s^2) (as GADGET)."});
+  t.push_back({.name = "TypeOfOpeningCriterion", .type = Type::integer, .unit = "",
+               .presence = default_value("1"), .min = at_least(0.0), .max = at_most(1.0),
+               .doc = "Tree opening: 0 geometric (Barnes & Hut, ErrTolTheta), 1 GADGET-2's "
+                      "relative criterion (ErrTolForceAcc; ErrTolTheta for the first force)."});
+  t.push_back({.name = "ErrTolTheta", .type = Type::real, .unit = "",
+               .presence = default_value("0.5"), .min = above(0.0), .max = at_most(1.0),
+               .doc = "Opening angle theta of the geometric criterion l / r > theta."});
+  t.push_back({.name = "ErrTolForceAcc", .type = Type::real, .unit = "",
+               .presence = default_value("0.005"), .min = above(0.0), .max = at_most(1.0),
+               .doc = "alpha of the relative criterion G M l^2 / r^4 > alpha a_old, a_old the "
+                      "particle's last gravitational acceleration (Springel 2005, eq. 18)."});
+  t.push_back({.name = "SofteningGas", .type = Type::real, .unit = "internal length",
+               .presence = optional("required with SelfGravity 1"), .min = above(0.0),
+               .doc = "Plummer-equivalent gravitational softening eps of the gas (spline "
+                      "support 2.8 eps; Springel 2005, sec. 2.1)."});
+}
+
 std::vector<Spec> build_registry() {
   std::vector<Spec> table;
   append_run_control(table);
@@ -239,6 +268,7 @@ std::vector<Spec> build_registry() {
   append_timesteps(table);
   append_injection(table);
   append_turbulence_driving(table);
+  append_gravity(table);
   append_domain(table);
   return table;
 }

@@ -10,6 +10,8 @@ TimestepConfig timestep_config_from_params(const params::ParamSet& params, doubl
   c.individual = params.flag("IndividualTimesteps");
   c.courant_fac = params.real("CourantFac");
   c.accuracy = params.real("ErrTolIntAccuracy");
+  if (params.flag("SelfGravity") && params.has("SofteningGas"))
+    c.softening = params.real("SofteningGas");
   c.max_dt = max_dt;
   c.min_dt = min_dt;
   c.limiter = params.flag("TimestepLimiter");

@@ -11,9 +11,10 @@ double particle_timestep(const Particles& p, std::uint32_t i, const TimestepConf
   const double h = p.h[i];
   const CourantStep courant{courant_dt(c.courant_fac, h, p.vsig_max[i]), i};  // vsig_max >= c_i > 0
   const double a = std::hypot(p.acc[0][i], p.acc[1][i], p.acc[2][i]);
-  // Springel (2005) eq. 34 with eps -> h: dt = sqrt(2 eta eps / |a|).
+  // Springel (2005) eq. 34: dt = sqrt(2 eta eps / |a|), without self-gravity with eps -> h.
+  const double eps = c.softening > 0.0 ? c.softening : h;
   const double dt_acc =
-      a > 0.0 ? std::sqrt(2.0 * c.accuracy * h / a) : std::numeric_limits<double>::infinity();
+      a > 0.0 ? std::sqrt(2.0 * c.accuracy * eps / a) : std::numeric_limits<double>::infinity();
   const CourantStep step = dt_acc < courant.dt ? CourantStep{dt_acc, i} : courant;
   return limit_timestep(step, c.max_dt, c.min_dt, p);
 }

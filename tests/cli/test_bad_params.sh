@@ -95,6 +95,31 @@ TimeMax       1.0
 TimeBegin     2.0
 P
 
+run_case gravity_periodic file.param:4: SelfGravity "TreePM" <<'P'
+InitCondFile  ic.hdf5
+OutputDir     @OUT@
+TimeMax       1.0
+SelfGravity   1
+SofteningGas  0.01
+P
+
+run_case gravity_softening file.param:5: SofteningGas "required with SelfGravity 1" <<'P'
+InitCondFile          ic.hdf5
+OutputDir             @OUT@
+TimeMax               1.0
+PeriodicBoundariesOn  0
+SelfGravity           1
+P
+
+run_case gravity_opening file.param:6: TypeOfOpeningCriterion "[0, 1]" <<'P'
+InitCondFile            ic.hdf5
+OutputDir               @OUT@
+TimeMax                 1.0
+PeriodicBoundariesOn    0
+SelfGravity             1
+TypeOfOpeningCriterion  2
+P
+
 if [ "$failures" -gt 0 ]; then
   echo "$failures check(s) failed"
   exit 1

@@ -4,6 +4,9 @@ log bit for bit equal to those of an uninterrupted run; continued on another ran
 with it to roundoff; a set psph cannot continue is refused with one line and exit status 2,
 writing nothing.
 
+The same bitwise continuation holds with self-gravity (a 2000-particle Evrard sphere: the potential
+and the relative opening criterion's old accelerations are particle fields of the set).
+
 One thread per rank: psph is then deterministic, so any difference is a restart bug. The runs
 (params/sedov.param) stop at TimeMax 0.0102271 (10 Myr; 58 steps when written) with
 TimeBetSnapshot 0.005, so restarts land inside output intervals and, in
@@ -26,6 +29,7 @@ from conftest import psph_binary
 from psph_tools.mpirun import mpirun_command
 from psph_tools.rank_comparison import compare_runs
 from psph_tools.param_file import physics_parameters
+from psph_tools.suite.evrard import evrard_ic_writer, evrard_params
 
 ROOT = Path(__file__).resolve().parents[2]
 PARAMS = physics_parameters(ROOT / "params" / "sedov.param") | {
@@ -39,6 +43,8 @@ TIMEOUT_S = 300
 # ghost, a lost wake-up, a step in the wrong bin) changes a density by O(1 / N_ngb) or a
 # trajectory at first order in dt: far above this.
 ACROSS_RANKS_RTOL = 1e-10
+# Self-gravity: the Evrard sphere's first 0.2 time units (two output intervals, ~100 steps).
+EVRARD_PARAMS = evrard_params(0.02, "pressure-entropy", time_max=0.2)
 
 
 @pytest.fixture(scope="module")
@@ -65,10 +71,23 @@ def seed():
     return value
 
 
-def write_params(workdir, ic, **overrides):
-    """The parameter file run_psph would write (InitCondFile, OutputDir workdir/out, PARAMS)."""
+@pytest.fixture(scope="module")
+def evrard_ic(tmp_path_factory):
+    path = tmp_path_factory.mktemp("evrard_ic") / "evrard_ic.hdf5"
+    evrard_ic_writer(2000)(path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def evrard_reference(tmp_path_factory, evrard_ic, run_psph):
+    return run_psph(tmp_path_factory.mktemp("evrard_reference"), evrard_ic, **EVRARD_PARAMS)
+
+
+def write_params(workdir, ic, base=None, **overrides):
+    """The parameter file run_psph would write (InitCondFile, OutputDir workdir/out, base:
+    PARAMS unless given)."""
     lines = [f"InitCondFile {ic}", f"OutputDir {workdir / 'out'}"]
-    lines += [f"{k} {v}" for k, v in (PARAMS | overrides).items()]
+    lines += [f"{k} {v}" for k, v in ((PARAMS if base is None else base) | overrides).items()]
     path = workdir / "run.param"
     path.write_text("\n".join(lines) + "\n")
     return path
@@ -197,6 +216,18 @@ def test_sigkill_at_a_random_step_then_restart_is_bitwise(tmp_path, sedov_ic, re
     assert kill_step - SET_EVERY <= saved <= kill_step and saved % SET_EVERY == 0, context
     restart(param_file)
     assert_same_run(tmp_path / "out", reference, context)
+
+
+def test_sigkill_with_self_gravity_then_restart_is_bitwise(tmp_path, evrard_ic, evrard_reference,
+                                                          seed):
+    rng = random.Random(seed + 7)
+    kill_step = rng.randrange(SET_EVERY + 1, steps_of(evrard_reference))
+    context = f"seed {seed}, self-gravity, SIGKILL after step {kill_step}"
+    param_file = write_params(tmp_path, evrard_ic, EVRARD_PARAMS, RestartEveryNSteps=SET_EVERY)
+    status, _ = interrupt(start(param_file), kill_step, signal.SIGKILL)
+    assert status == -signal.SIGKILL, context
+    restart(param_file)
+    assert_same_run(tmp_path / "out", evrard_reference, context)
 
 
 def test_sigkill_of_two_ranks_then_restart_on_two_is_bitwise(tmp_path, sedov_ic, reference_2,

@@ -83,7 +83,8 @@ def test_metrics_are_json_with_nan_as_null_and_index_lists_tests(tmp_path):
     assert json_safe({"k": (np.int64(3), float("inf"))}) == {"k": [3, None]}
 
 
-@pytest.mark.parametrize("name", ["sod", "sedov", "kh", "kh-fig5", "kh-fig6", "blob", "turbulence"])
+@pytest.mark.parametrize("name", ["sod", "sedov", "kh", "kh-fig5", "kh-fig6", "blob", "turbulence",
+                                  "evrard"])
 def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
     # TimeMax = TimeBegin: psph reads IC and parameters, computes the first forces and writes
     # snapshot 000, which is enough for the analysis of the problems that need no t > 0.
@@ -93,7 +94,8 @@ def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
     spec = specs[0]
     spec = replace(spec, params={**spec.params, "TimeMax": spec.params.get("TimeBegin", 0.0),
                                  "TimeBetSnapshot": 0})
-    result = run(spec, tmp_path / spec.label, psph_binary(), 2, name, io.StringIO())
+    ranks = min(2, spec.max_ranks or 2)  # evrard: self-gravity runs on one rank
+    result = run(spec, tmp_path / spec.label, psph_binary(), ranks, name, io.StringIO())
     assert result.ok, result.error
     assert [s.name for s in result.snapshots()] == ["snapshot_000.hdf5"]
     if name in ("kh", "kh-fig5", "kh-fig6", "blob"):

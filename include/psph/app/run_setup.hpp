@@ -5,6 +5,7 @@
 
 #include "psph/core/box.hpp"
 #include "psph/core/units.hpp"
+#include "psph/gravity/gravity_config.hpp"
 #include "psph/hydro/hydro_config.hpp"
 #include "psph/io/initial_conditions.hpp"
 #include "psph/params/param_set.hpp"
@@ -18,6 +19,7 @@ struct RunSetup {
   Box box;
   HydroConfig hydro;
   DrivingConfig driving;  // TurbDrive*
+  gravity::GravityConfig gravity;  // SelfGravity and its settings
   std::filesystem::path output_dir;
   std::string snapshot_base;   // SnapshotFileBase
   double time_begin, time_max;

@@ -17,6 +17,7 @@
 #include "psph/core/particles.hpp"
 #include "psph/core/phase_timers.hpp"
 #include "psph/domain/domain.hpp"
+#include "psph/gravity/self_gravity.hpp"
 #include "psph/hydro/hydro_solver.hpp"
 #include "psph/timestep/hierarchical_stepper.hpp"
 #include "psph/tree/octree.hpp"
@@ -101,6 +102,7 @@ class Simulation {
   ParticleTotals start_totals_;  // count and mass after prepare(), kept across restarts
   bool continued_ = false;       // built from a restart set
   std::optional<TurbulenceDriving> driving_;  // TurbDriveAcceleration > 0
+  std::optional<gravity::SelfGravity> gravity_;  // SelfGravity 1
   DrivingWork kick_work_;
   double energy_in_ = 0.0;       // driving work of the run, all ranks (conservation E_in)
   long last_restart_step_ = -1;  // step of the last restart set written or read

@@ -24,15 +24,23 @@ struct GravityOptions {
 };
 
 struct GravityResult {
-  Vec3Field acc;                 // in the order of the arrays the tree was built from
+  Vec3Field acc;                 // rows follow the targets (all: the tree's constructor order)
   std::vector<double> potential; // without the particle's self-energy
   std::uint64_t node_interactions = 0;
   std::uint64_t particle_interactions = 0;
 };
 
 // old_acc_magnitude: |a| of every particle from the last force computation (constructor order), or
-// empty. Throws std::invalid_argument if it is non-empty and of another length than the tree.
+// empty; a particle whose entry is 0 (no earlier force) is walked with the geometric criterion.
+// Throws std::invalid_argument if it is non-empty and of another length than the tree.
+// Every particle of the tree is a target.
 GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& options,
                            std::span<const double> old_acc_magnitude);
+// The same for the particles `targets` only (indices in constructor order; the sources are
+// still every particle): rows follow targets. Throws std::invalid_argument for an index out of
+// range.
+GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& options,
+                           std::span<const double> old_acc_magnitude,
+                           std::span<const std::uint32_t> targets);
 
 }  // namespace psph::gravity

@@ -13,7 +13,8 @@ namespace psph {
 struct ConservedTotals {
   double kinetic = 0.0;  // sum m v^2 / 2
   double thermal = 0.0;  // sum m u_i, u_i = P_i dV_i / ((gamma - 1) m_i)
-  double total = 0.0;    // kinetic + thermal
+  double potential = 0.0;  // sum m phi / 2 with self-gravity, set by the caller (else 0)
+  double total = 0.0;    // kinetic + thermal + potential
   std::array<double, 3> momentum{};          // sum m v
   std::array<double, 3> angular_momentum{};  // sum m r x v, about the origin
   // sum m_i A_i with A_i = P_i (dV_i / m_i)^gamma: the evolved A for the entropy formulations,
@@ -21,7 +22,8 @@ struct ConservedTotals {
   double entropy = 0.0;
 };
 
-// Local sums over this rank's particles (the caller reduces over ranks) of the state at the
+// Local sums over this rank's particles (the caller reduces over ranks; potential stays 0 and
+// total = kinetic + thermal: the caller adds self-gravity's share) of the state at the
 // current drift time: the predicted velocity vel_pred (= vel at a synchronisation point) and the
 // density-loop fields (pressure, weight, y), which must describe thermal_pred: after density()
 // or HydroSolver::predict(). Particles [0, owned) (this rank's; ghosts follow them), summed in

@@ -17,7 +17,7 @@ struct SnapshotField {
   using Ids = std::vector<std::uint64_t> Particles::*;
   using Scalars = std::vector<double> Particles::*;
   using Vectors = Vec3Field Particles::*;  // written as (N, 3)
-  enum class When { always, acceleration, entropy_rate, energy_rate };
+  enum class When { always, acceleration, entropy_rate, energy_rate, gravity };
 
   const char* gadget_name;
   const char* swift_name;

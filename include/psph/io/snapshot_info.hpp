@@ -22,11 +22,13 @@ struct SnapshotInfo {
   double num_ngb = 32.0;    // DesNumNgb
   std::vector<std::pair<std::string, std::string>> parameters;  // every parameter used, as text
 
-  // Optional PartType0 datasets: Acceleration, and the rate of the evolved thermal variable
-  // (RateOfChangeOfEntropy dA/dt or RateOfChangeOfInternalEnergy du/dt, from `evolved`).
+  // Optional PartType0 datasets: Acceleration, the rate of the evolved thermal variable
+  // (RateOfChangeOfEntropy dA/dt or RateOfChangeOfInternalEnergy du/dt, from `evolved`) and
+  // the gravitational Potential.
   ThermalVariable evolved = ThermalVariable::entropy;
   bool write_acceleration = false;
   bool write_thermal_rate = false;
+  bool write_potential = false;  // PartType0 Potential (self-gravity)
 };
 
 }  // namespace psph

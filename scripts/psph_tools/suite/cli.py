@@ -1,7 +1,7 @@
 """scripts/suite: generate ICs, run psph with mpirun on all cores, post-process into PNGs and a
 metrics.json per test, and write DIR/index.html.
 
-    scripts/suite {sod,sedov,kh,kh-fig5,kh-fig6,blob,turbulence,all} [--size ci|small|paper]
+    scripts/suite {sod,sedov,kh,kh-fig5,kh-fig6,blob,turbulence,evrard,all} [--size ci|small|paper]
                   [--formulation F ...] [--out DIR] [--ranks N] [--psph PATH] [--resume]
 
 Each test gets DIR/<test>/ with its figures and metrics.json, and DIR/<test>/runs/<run>/ with
@@ -19,6 +19,7 @@ from pathlib import Path
 
 from psph_tools.suite import paths
 from psph_tools.suite.blob import Blob
+from psph_tools.suite.evrard import Evrard
 from psph_tools.suite.kh import KelvinHelmholtz
 from psph_tools.suite.problem import SIZES
 from psph_tools.suite.report import write_index, write_metrics
@@ -29,7 +30,7 @@ from psph_tools.suite.turbulence import Turbulence
 
 PROBLEMS = {"sod": Sod, "sedov": Sedov, "kh": lambda: KelvinHelmholtz("wengen"),
             "kh-fig5": lambda: KelvinHelmholtz("fig5"), "kh-fig6": lambda: KelvinHelmholtz("fig6"),
-            "blob": Blob, "turbulence": Turbulence}
+            "blob": Blob, "turbulence": Turbulence, "evrard": Evrard}
 
 
 def parse_args(argv):
@@ -58,8 +59,9 @@ def run_test(problem, args):
     if not specs:
         print(f"{problem.name}: no runs for formulations {args.formulation}", file=sys.stderr)
         return False
-    results = [run(s, test_dir / "runs" / s.label, args.psph.resolve(), args.ranks,
-                   f"{problem.name}/{s.label}", resume=args.resume) for s in specs]
+    results = [run(s, test_dir / "runs" / s.label, args.psph.resolve(),
+                   min(args.ranks, s.max_ranks or args.ranks), f"{problem.name}/{s.label}",
+                   resume=args.resume) for s in specs]
     for r in results:
         if not r.ok:
             print(f"{problem.name}/{r.spec.label}: {r.error} (see {r.directory}/psph.err)", file=sys.stderr)

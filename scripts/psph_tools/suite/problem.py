@@ -21,6 +21,7 @@ class RunSpec:
     write_ic: Callable[[Path], None]
     params: dict
     context: dict = field(default_factory=dict)  # whatever analyse() needs about the setup
+    max_ranks: int | None = None  # at most this many MPI ranks (None: as many as asked for)
 
     @property
     def formulation(self):

@@ -76,8 +76,10 @@ def run(spec, directory, psph, ranks, label, stream=None, resume=False):
 
 def _follow(command, directory, ranks, mode, bar):
     """Run command under mpirun in directory, stdout to psph.log (through the progress bar) and
-    stderr to psph.err, both opened with mode; returns the exit status."""
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    stderr to psph.err, both opened with mode; returns the exit status. The cores not given a
+    rank (a problem limited to fewer ranks: RunSpec.max_ranks) go to OpenMP threads."""
+    threads = max(1, (os.cpu_count() or 1) // max(ranks, 1))
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMPI_MCA_rmaps_base_oversubscribe="1")
     log_path, err_path = directory / "psph.log", directory / "psph.err"
     with open(log_path, mode, buffering=1) as log, open(err_path, mode) as err:  # log: per line
         proc = subprocess.Popen(mpirun_command(ranks, command), cwd=directory,

@@ -1,0 +1,41 @@
+#pragma once
+// Self-gravity of the gas in the step loop (open box, one rank): at each force computation a
+// tree over every particle (psph's octree with gravity_leaf_size and the quadrupole moments of
+// GravityTree), walked by the active particles only, whose gravitational acceleration is added
+// to the hydro acceleration; their potential and |a_grav| (the relative criterion's old
+// acceleration for their next walk) are kept in Particles.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "psph/core/box.hpp"
+#include "psph/core/particles.hpp"
+#include "psph/gravity/gravity_config.hpp"
+#include "psph/tree/octree.hpp"
+
+namespace psph::gravity {
+
+class SelfGravity {
+ public:
+  SelfGravity(const GravityConfig& config, const Box& box);
+
+  // Sources: every particle of p (one rank: no ghosts). For each of `active`: acc += a_grav,
+  // potential = phi and grav_acc_old = |a_grav|. A particle with grav_acc_old 0 (no earlier
+  // force) is walked with the geometric criterion ErrTolTheta, as GADGET-2's first force.
+  void add_accelerations(Particles& p, std::span<const std::uint32_t> active);
+  // The potential energy sum m_i phi_i / 2 of [0, owned), summed in index order (pairs counted
+  // once; exact when every particle's potential is of the current positions: after a force
+  // computation of all of them, as at every synchronisation point).
+  static double potential_energy(const Particles& p, std::size_t owned);
+  // Node and particle interactions of every walk so far.
+  std::uint64_t interactions() const { return interactions_; }
+
+ private:
+  GravityConfig config_;
+  Box box_;
+  Octree tree_{gravity_leaf_size};
+  std::vector<double> supports_;
+  std::uint64_t interactions_ = 0;
+};
+
+}  // namespace psph::gravity
