@@ -397,6 +397,10 @@ void Simulation::print_summary(double wall, long steps, long long updates) const
              steps, updates, wall, updates / std::max(wall, 1e-300));
   for (const auto& [name, seconds] : timers_.totals())
     fmt::print("  phase {:<10s} {:10.3f} s\n", name, seconds);
+  if (gravity_)
+    fmt::print("gravity: particle forces {}, interactions per force {:.0f}\n", gravity_->walks(),
+               static_cast<double>(gravity_->interactions()) /
+                   static_cast<double>(std::max<std::uint64_t>(gravity_->walks(), 1)));
   if (domain_.num_ranks() > 1) print_domain_summary(c, steps);
 }
 

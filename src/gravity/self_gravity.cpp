@@ -23,6 +23,7 @@ void SelfGravity::add_accelerations(Particles& p, std::span<const std::uint32_t>
     p.grav_acc_old[i] = std::hypot(r.acc[0][k], r.acc[1][k], r.acc[2][k]);
   }
   interactions_ += r.node_interactions + r.particle_interactions;
+  walks_ += active.size();
 }
 
 double SelfGravity::potential_energy(const Particles& p, std::size_t owned) {

@@ -129,7 +129,8 @@ TEST(SelfGravity, AddsTheFieldOfTheActiveParticlesOnly) {
     }
     for (auto& a : p.acc) std::fill(a.begin(), a.end(), 0.0);  // the next step's hydro
   }
-  EXPECT_GT(gravity.interactions(), 0u);
+  EXPECT_EQ(gravity.walks(), 2 * active.size());
+  EXPECT_GT(gravity.interactions(), gravity.walks());  // at least one term per walk
 }
 
 // Two bodies farther apart than the spline support: E_pot = -G m1 m2 / d exactly (each pair

@@ -27,15 +27,17 @@ class SelfGravity {
   // once; exact when every particle's potential is of the current positions: after a force
   // computation of all of them, as at every synchronisation point).
   static double potential_energy(const Particles& p, std::size_t owned);
-  // Node and particle interactions of every walk so far.
+  // Node and particle interactions of every walk so far, and the number of walks (particle
+  // forces).
   std::uint64_t interactions() const { return interactions_; }
+  std::uint64_t walks() const { return walks_; }
 
  private:
   GravityConfig config_;
   Box box_;
   Octree tree_{gravity_leaf_size};
   std::vector<double> supports_;
-  std::uint64_t interactions_ = 0;
+  std::uint64_t interactions_ = 0, walks_ = 0;
 };
 
 }  // namespace psph::gravity

@@ -6,7 +6,8 @@ Measures per run: the energies at every output time (every 0.1; every particle s
 the potential is that of the current positions) from conservation.txt, checked against the
 snapshots' own sum m phi / 2, and the largest relative drift of the total energy to t = 3 (the
 issue's criterion: <= 1%). Figures: the energy curves of each run, and the radial profiles of
-density, radial velocity and entropy at t = 0.8 with both formulations overlaid.
+density, radial velocity and entropy at t = 0.8 with both formulations overlaid (their medians
+per radial bin are in metrics.json too).
 """
 
 import numpy as np
@@ -78,8 +79,11 @@ class Evrard(Problem):
                 continue
             runs[r.spec.label], histories[r.spec.label], snaps = run_metrics(r)
             k = figures.nearest_snapshots([s.time for s in snaps], [PROFILE_TIME])[0]
-            profiles[f"{r.spec.label}, t = {snaps[k].time:.2f}"] = evrard.radial_profiles(
-                snaps[k], edges, 5.0 / 3.0)
+            prof = evrard.radial_profiles(snaps[k], edges, 5.0 / 3.0)
+            profiles[f"{r.spec.label}, t = {snaps[k].time:.2f}"] = prof
+            runs[r.spec.label]["profiles"] = {
+                "time": snaps[k].time, "r": prof["density"].centres.tolist(),
+                **{name: p.median.tolist() for name, p in prof.items()}}
         if not runs:
             return {"runs": {}}, []
         evrard.plot_energies(histories, out_dir / FIGURES[0], f"{self.name}: energies")
