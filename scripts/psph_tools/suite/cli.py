@@ -1,7 +1,7 @@
 """scripts/suite: generate ICs, run psph with mpirun on all cores, post-process into PNGs and a
 metrics.json per test, and write DIR/index.html.
 
-    scripts/suite {sod,sedov,kh,kh-fig3,kh-fig4,kh-fig5,kh-fig6,blob,turbulence,all}
+    scripts/suite {sod,sedov,kh,kh-fig3,kh-fig4,kh-fig5,kh-fig6,blob,turbulence,evrard,all}
                   [--size ci|small|paper] [--formulation F ...] [--out DIR] [--ranks N]
                   [--psph PATH] [--resume] [--kernel K] [--seed S] [--layout L]
 
@@ -25,6 +25,7 @@ from pathlib import Path
 
 from psph_tools.suite import paths
 from psph_tools.suite.blob import Blob
+from psph_tools.suite.evrard import Evrard
 from psph_tools.suite.kh import KERNELS, LAYOUTS, NAMES, SEEDS, KelvinHelmholtz
 from psph_tools.suite.problem import SIZES
 from psph_tools.suite.report import write_index, write_metrics
@@ -34,7 +35,8 @@ from psph_tools.suite.sod import Sod
 from psph_tools.suite.turbulence import Turbulence
 
 KH_TESTS = {name: partial(KelvinHelmholtz, variant) for variant, name in NAMES.items()}
-PROBLEMS = {"sod": Sod, "sedov": Sedov, **KH_TESTS, "blob": Blob, "turbulence": Turbulence}
+PROBLEMS = {"sod": Sod, "sedov": Sedov, **KH_TESTS, "blob": Blob, "turbulence": Turbulence,
+            "evrard": Evrard}
 KH_OPTIONS = ("kernel", "seed", "layout")
 
 
@@ -77,8 +79,9 @@ def run_test(problem, args):
     if not specs:
         print(f"{problem.name}: no runs for formulations {args.formulation}", file=sys.stderr)
         return False
-    results = [run(s, test_dir / "runs" / s.label, args.psph.resolve(), args.ranks,
-                   f"{problem.name}/{s.label}", resume=args.resume) for s in specs]
+    results = [run(s, test_dir / "runs" / s.label, args.psph.resolve(),
+                   min(args.ranks, s.max_ranks or args.ranks), f"{problem.name}/{s.label}",
+                   resume=args.resume) for s in specs]
     for r in results:
         if not r.ok:
             print(f"{problem.name}/{r.spec.label}: {r.error} (see {r.directory}/psph.err)", file=sys.stderr)
