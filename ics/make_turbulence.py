@@ -4,9 +4,10 @@
 After Bauer & Springel (2012) as the paper describes it: a periodic box of unit length, density
 and sound speed, gas at rest, n^3 equal-mass particles on a cell-centred cubic lattice
 (--layout lattice) or a glass (--layout glass, ics/make_glass.py, cached). The driving
-(TurbDrive* parameters) then stirs it to Mach ~0.3. The gas is isothermal in the paper
-(EquationOfState isothermal with IsothermalSoundSpeed 1); for an adiabatic run the specific
-energy u = c^2 / (gamma (gamma - 1)) gives the sound speed c at the start.
+(TurbDrive* parameters) then stirs it to Mach ~0.3. The gas is isothermal as in the paper
+(params/turbulence.param: EquationOfState isothermal, IsothermalSoundSpeed 1), which ignores the
+file's u; for an adiabatic run the specific energy u = c^2 / (gamma (gamma - 1)) gives the sound
+speed c at the start.
 
 Sizes: ci 16^3, small 64^3, paper 128^3 (the paper's resolution).
 """

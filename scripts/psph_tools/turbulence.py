@@ -1,6 +1,6 @@
 """Driven-turbulence analysis (docs/turbulence.md): psph's power-spectrum files
 (OutputDir/spectra/, docs/snapshot-format.md), the Mach number of snapshots, the energy injection
-rate of conservation.txt, and the figure of Hopkins (2012) Fig. 9: E(k) k^(5/3) against the
+rate of conservation.txt and how well its energy bookkeeping closes, and the figure of Hopkins (2012) Fig. 9: E(k) k^(5/3) against the
 Kolmogorov inertial-range model E(k) = C_K eps^(2/3) k^(-5/3) with the mean h marked.
 
 E(k) is per unit wavenumber: a shell s = round(|k| L / 2 pi) of the file holds E_s, and
@@ -79,12 +79,17 @@ def injection_rate(log, t_start, total_mass=1.0):
     return fit.slope / total_mass, fit.stderr / total_mass
 
 
-def mach_number(snap, gamma):
-    """rms Mach number of a snapshot: sqrt(sum m v^2 / sum m) / c with c^2 = gamma (gamma - 1) u
-    mass-averaged (c is uniform in an isothermal gas)."""
+def mach_number(snap, sound_speed):
+    """rms Mach number of a snapshot of isothermal gas: sqrt(sum m v^2 / sum m) / c_s."""
     v2 = np.sum(snap.mass[:, None] * snap.vel**2) / np.sum(snap.mass)
-    c2 = np.sum(snap.mass * gamma * (gamma - 1.0) * snap.u) / np.sum(snap.mass)
-    return float(np.sqrt(v2 / c2))
+    return float(np.sqrt(v2) / sound_speed)
+
+
+def energy_closure(log):
+    """Largest |(E_tot - E_in + E_out)(t) - E_tot(0)| over the rows of a conservation table,
+    relative to the energy the driving put in by the end, E_in(t_end) (docs/turbulence.md)."""
+    residual = log["E_tot"] - log["E_in"] + log["E_out"] - log["E_tot"][0]
+    return float(np.max(np.abs(residual)) / log["E_in"][-1])
 
 
 def inertial_range(spectra, k_drive_max, h_factor=4.0):

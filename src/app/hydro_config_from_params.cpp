@@ -1,6 +1,42 @@
 #include "psph/app/hydro_config_from_params.hpp"
 
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "psph/core/error.hpp"
+
 namespace psph {
+namespace {
+
+// EquationOfState and IsothermalSoundSpeed: the sound speed given iff the gas is isothermal, and
+// an isothermal gas only where it is defined (check_equation_of_state) and never heated.
+void read_equation_of_state(const params::ParamSet& params, HydroConfig& cfg) {
+  cfg.eos = parse_equation_of_state(params.text("EquationOfState"));
+  const bool isothermal = cfg.eos == EquationOfState::isothermal;
+  const bool given = params.has("IsothermalSoundSpeed");
+  if (isothermal && !given)
+    throw InputError(fmt::format("{}: IsothermalSoundSpeed: required with EquationOfState "
+                                 "isothermal", params.key_location("EquationOfState")));
+  if (!isothermal && given)
+    throw InputError(fmt::format("{}: IsothermalSoundSpeed: only used with EquationOfState "
+                                 "isothermal (here adiabatic)",
+                                 params.key_location("IsothermalSoundSpeed")));
+  if (!isothermal) return;
+  cfg.isothermal_sound_speed = params.real("IsothermalSoundSpeed");
+  try {
+    check_equation_of_state(cfg);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(
+        fmt::format("{}: EquationOfState: {}", params.key_location("EquationOfState"), e.what()));
+  }
+  if (params.real("InjectionEnergy") != 0.0)
+    throw InputError(fmt::format("{}: InjectionEnergy: isothermal gas cannot be heated "
+                                 "(EquationOfState isothermal)",
+                                 params.key_location("InjectionEnergy")));
+}
+
+}  // namespace
 
 HydroConfig hydro_config_from_params(const params::ParamSet& params) {
   HydroConfig cfg;
@@ -20,6 +56,7 @@ HydroConfig hydro_config_from_params(const params::ParamSet& params) {
   cfg.conduction.scheme = parse_conduction_scheme(params.text("ArtCondScheme"));
   cfg.conduction.alpha = params.real("ArtCondConst");
   cfg.courant_fac = params.real("CourantFac");
+  read_equation_of_state(params, cfg);
   return cfg;
 }
 

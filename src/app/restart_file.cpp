@@ -57,6 +57,7 @@ void write_run(const h5::Location& root, const RestartRun& r) {
   write_int64(at, "StartParticleCount", static_cast<std::int64_t>(r.start.count));
   h5::write_attribute(at, "StartTotalMass", r.start.mass);
   h5::write_attribute(at, "EnergyIn", r.energy_in);
+  h5::write_attribute(at, "EnergyOut", r.energy_out);
   if (r.driving.empty()) return;
   std::vector<std::uint64_t> words((r.driving.size() + 7) / 8, 0);
   std::memcpy(words.data(), r.driving.data(), r.driving.size());
@@ -236,6 +237,7 @@ RestartRun read_run(const h5::Location& root) {
   r.start.count = read_in_range(at, "StartParticleCount", 0, big);
   r.start.mass = read_double(at, "StartTotalMass");
   r.energy_in = read_double(at, "EnergyIn");
+  r.energy_out = read_double(at, "EnergyOut");
   if (!h5::has_member(at, "DrivingState")) return r;
   const std::vector<std::uint64_t> words = h5::read_unsigned(at, "DrivingState");
   const auto bytes = static_cast<std::size_t>(

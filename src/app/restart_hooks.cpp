@@ -24,6 +24,7 @@ Simulation::Simulation(const RunSetup& setup, RestartSet set, Domain& domain)
   particle_updates_ = r.particle_updates;
   start_totals_ = r.start;
   energy_in_ = r.energy_in;
+  energy_out_ = r.energy_out;
   if (driving_) driving_->restore(set.run.driving);
   stepper_.restore(Timeline(r.segment_begin, r.segment_end), r.now, std::move(set.steps));
   continued_ = true;
@@ -118,6 +119,7 @@ RestartRun Simulation::restart_run() const {
   r.box = setup_.box;
   r.start = start_totals_;
   r.energy_in = energy_in_;
+  r.energy_out = energy_out_;
   if (driving_) r.driving = driving_->state();
   return r;
 }

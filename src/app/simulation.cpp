@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -214,9 +215,15 @@ void Simulation::force_phase(const std::vector<std::uint32_t>& owned) {
 
 template <class Kicks>
 void Simulation::kicks(Kicks&& k) {
-  if (driving_) kick_work_.before(p_, domain_.owned());
+  const bool exchanges = driving_ || setup_.hydro.eos == EquationOfState::isothermal;
+  if (exchanges) kick_work_.before(p_, domain_.owned());
   k();
-  if (driving_) energy_in_ += domain_.sum(kick_work_.after(p_));
+  if (!exchanges) return;
+  const KickEnergy e = kick_work_.after(p_);
+  std::array<double, 2> sums{e.driving_work, e.heat_removed};
+  domain_.sum_each(sums);
+  energy_in_ += sums[0];
+  energy_out_ += sums[1];
 }
 
 void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) {
@@ -237,7 +244,10 @@ void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) 
 
 void Simulation::initialize_thermal(ThermalVariable ic_thermal) {
   const ThermalVariable evolved = evolved_variable(setup_.hydro.formulation);
-  if (ic_thermal == ThermalVariable::entropy && evolved == ThermalVariable::entropy) {
+  if (setup_.hydro.eos == EquationOfState::isothermal) {  // A = c_s^2 whatever the ICs hold
+    initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(owned_all(), false); }, domain_,
+                             domain_.owned());
+  } else if (ic_thermal == ThermalVariable::entropy && evolved == ThermalVariable::entropy) {
     p_.thermal_pred = p_.entropy;
   } else if (ic_thermal == ThermalVariable::entropy) {
     throw InputError(fmt::format("{}: SphFormulation: {} evolves u, but the ICs give entropy A; "
@@ -347,7 +357,7 @@ void Simulation::write_snapshot() {
     info.time = time_;
     info.box = setup_.box;
     info.units = setup_.units;
-    info.gamma = setup_.hydro.gamma;
+    info.gamma = setup_.hydro.gas().gamma;  // the exponent of P = A rho^gamma (1: isothermal)
     info.formulation = std::string(formulation_name(setup_.hydro.formulation));
     info.kernel = std::string(kernel_name(setup_.hydro.kernel));
     info.num_ngb = setup_.hydro.num_ngb;
@@ -373,7 +383,7 @@ void Simulation::log_step(double dt) {
       summed_over_ranks(conserved_totals(p_, setup_.hydro, domain_.owned()), domain_);
   if (!domain_.is_root()) return;
   if (!log_) log_ = std::make_unique<ConservationLog>(setup_.output_dir / "conservation.txt");
-  log_->append(step_, time_, dt, totals, {.in = energy_in_, .out = 0.0});
+  log_->append(step_, time_, dt, totals, {.in = energy_in_, .out = energy_out_});
 }
 
 // The progress line of a step; its wall time is the whole step, the new steps included.

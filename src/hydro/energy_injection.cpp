@@ -99,11 +99,11 @@ std::vector<double> energy_shares(const Nearest& n, const Injection& inj, Kernel
   return share;
 }
 
-double thermal_energy(const Particles& p, std::size_t owned, double gamma,
+double thermal_energy(const Particles& p, std::size_t owned, const GasLaw& gas,
                       const Reductions& reductions) {
   double e = 0.0;
   for (std::size_t i = 0; i < owned; ++i)
-    e += p.mass[i] * consistent_internal_energy(p, i, gamma);
+    e += p.mass[i] * consistent_internal_energy(p, i, gas);
   return reductions.sum(e);
 }
 
@@ -115,7 +115,8 @@ struct EnergyResidual {
   const std::function<void()>& update_density;
   const Reductions& reductions;
   std::size_t owned;
-  double target, gamma;
+  double target;
+  GasLaw gas;
   double last_lambda = std::numeric_limits<double>::quiet_NaN(), last_residual = 0.0;
   int updates = 0;
 
@@ -125,7 +126,7 @@ struct EnergyResidual {
     update_density();
     ++updates;
     last_lambda = lambda;
-    return last_residual = thermal_energy(p, owned, gamma, reductions) - target;
+    return last_residual = thermal_energy(p, owned, gas, reductions) - target;
   }
 };
 
@@ -194,9 +195,9 @@ InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& b
   InjectionResult result;
   std::vector<std::size_t> global_k;
   heated_here(n, result, global_k);
-  const double before = thermal_energy(p, owned, cfg.gamma, reductions);
+  const double before = thermal_energy(p, owned, cfg.gas(), reductions);
   EnergyResidual f{p, result.particles, {}, {}, update_density, reductions, owned,
-                   before + inj.energy, cfg.gamma};
+                   before + inj.energy, cfg.gas()};
   const bool energy = evolved_variable(cfg.formulation) == ThermalVariable::energy;
   for (std::size_t k = 0; k < result.particles.size(); ++k) {
     const std::uint32_t i = result.particles[k];
@@ -219,7 +220,7 @@ InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& b
     result.density_updates = f.updates;
   }
   result.relative_error =
-      (thermal_energy(p, owned, cfg.gamma, reductions) - before - inj.energy) / inj.energy;
+      (thermal_energy(p, owned, cfg.gas(), reductions) - before - inj.energy) / inj.energy;
   return result;
 }
 

@@ -1,6 +1,7 @@
 #include "psph/hydro/hydro_config.hpp"
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -47,11 +48,29 @@ constexpr std::array<std::pair<std::string_view, ConductionScheme>, 2> conductio
     {"none", ConductionScheme::none},
     {"price08", ConductionScheme::price08},
 }};
+constexpr std::array<std::pair<std::string_view, EquationOfState>, 2> equations_of_state{{
+    {"adiabatic", EquationOfState::adiabatic},
+    {"isothermal", EquationOfState::isothermal},
+}};
 
 }  // namespace
 
 ThermalVariable evolved_variable(SphFormulation f) {
   return f == SphFormulation::pressure_energy ? ThermalVariable::energy : ThermalVariable::entropy;
+}
+
+void check_equation_of_state(const HydroConfig& cfg) {
+  if (cfg.eos != EquationOfState::isothermal) return;
+  if (cfg.formulation == SphFormulation::pressure_energy)
+    throw std::invalid_argument(
+        "isothermal gas needs an entropy formulation: pressure-energy's volume weight "
+        "x = (gamma - 1) m u has no isothermal limit (use density-entropy or pressure-entropy)");
+  if (cfg.conduction.scheme != ConductionScheme::none)
+    throw std::invalid_argument(
+        "isothermal gas has no thermal energy to conduct: use ArtCondScheme none");
+  if (!(cfg.isothermal_sound_speed > 0.0) || !std::isfinite(cfg.isothermal_sound_speed))
+    throw std::invalid_argument(fmt::format("isothermal sound speed must be > 0, got {}",
+                                            cfg.isothermal_sound_speed));
 }
 
 SphFormulation parse_sph_formulation(std::string_view name) {
@@ -65,6 +84,9 @@ ViscosityScheme parse_viscosity_scheme(std::string_view name) {
 }
 ConductionScheme parse_conduction_scheme(std::string_view name) {
   return parse_choice(name, conduction_schemes, "ArtCondScheme");
+}
+EquationOfState parse_equation_of_state(std::string_view name) {
+  return parse_choice(name, equations_of_state, "EquationOfState");
 }
 std::string_view formulation_name(SphFormulation f) { return choice_name(f, formulations); }
 

@@ -58,6 +58,7 @@ std::unique_ptr<HydroSolver> for_kernel(const HydroConfig& cfg) {
 }  // namespace
 
 std::unique_ptr<HydroSolver> make_hydro_solver(const HydroConfig& cfg) {
+  check_equation_of_state(cfg);
   return dispatch_kernel(cfg.kernel,
                          [&](auto kernel) { return for_kernel<decltype(kernel)>(cfg); });
 }

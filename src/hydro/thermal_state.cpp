@@ -15,10 +15,10 @@ namespace psph {
 namespace {
 
 // The residual f_i = ln(u_i^IC / u_i(A)) of the current density fields; returns max_i |f_i|.
-double energy_residual(const Particles& p, double gamma, std::vector<double>& f) {
+double energy_residual(const Particles& p, const GasLaw& gas, std::vector<double>& f) {
   double worst = 0.0;
   for (std::size_t i = 0; i < f.size(); ++i) {
-    f[i] = std::log(p.internal_energy[i] / consistent_internal_energy(p, i, gamma));
+    f[i] = std::log(p.internal_energy[i] / consistent_internal_energy(p, i, gas));
     worst = std::max(worst, std::abs(f[i]));
   }
   return worst;
@@ -39,6 +39,13 @@ int initialize_thermal_state(Particles& p, const HydroConfig& cfg,
                              const Reductions& reductions, std::size_t owned,
                              const ThermalInitOptions& options) {
   owned = std::min(owned, p.size());
+  if (cfg.eos == EquationOfState::isothermal) {  // A = c_s^2 (gas_law.hpp); the IC's u is unused
+    std::fill(p.entropy.begin(), p.entropy.end(), cfg.gas().isothermal_c2);
+    p.thermal_pred = p.entropy;
+    update_density();
+    update_thermal_bookkeeping(p, cfg);
+    return 1;
+  }
   require_positive_internal_energy(p, owned);
   if (evolved_variable(cfg.formulation) == ThermalVariable::energy) {
     p.thermal_pred = p.internal_energy;
@@ -55,7 +62,7 @@ int initialize_thermal_state(Particles& p, const HydroConfig& cfg,
     for (std::size_t i = 0; i < owned; ++i) p.entropy[i] = std::exp(z[i]);
     p.thermal_pred = p.entropy;
     update_density();
-    const double residual = reductions.max(energy_residual(p, cfg.gamma, f));
+    const double residual = reductions.max(energy_residual(p, cfg.gas(), f));
     if (residual <= options.tolerance) return iteration;
     mixing.step(z, f);
   }
@@ -70,12 +77,14 @@ namespace {
 template <class Index>
 void bookkeep_each(Particles& p, const HydroConfig& cfg, std::int64_t n, Index index) {
   const bool entropy_evolved = evolved_variable(cfg.formulation) == ThermalVariable::entropy;
+  const GasLaw gas = cfg.gas();
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::size_t i = index(k);
-    const double u = consistent_internal_energy(p, i, cfg.gamma);
-    if (entropy_evolved) p.internal_energy[i] = u;
-    else p.entropy[i] = p.pressure[i] * std::pow(p.weight[i] / (p.y[i] * p.mass[i]), cfg.gamma);
+    // Isothermal gas: u = P / rho_bar = c_s^2, the temperature's measure (docs/snapshot-format.md)
+    if (gas.isothermal()) p.internal_energy[i] = gas.isothermal_c2;
+    else if (entropy_evolved) p.internal_energy[i] = consistent_internal_energy(p, i, gas);
+    else p.entropy[i] = p.pressure[i] * std::pow(p.weight[i] / (p.y[i] * p.mass[i]), gas.gamma);
   }
 }
 

@@ -80,7 +80,16 @@ void append_sph(std::vector<Spec>& t) {
                       "constraint."});
   t.push_back({.name = "GammaAdiabatic", .type = Type::real, .unit = "",
                .presence = default_value("1.6666666666666667"), .min = above(1.0),
-               .doc = "Adiabatic index gamma of the ideal-gas equation of state."});
+               .doc = "Adiabatic index gamma of the ideal-gas equation of state (EquationOfState "
+                      "adiabatic; unused by isothermal gas)."});
+  t.push_back({.name = "EquationOfState", .type = Type::choice, .unit = "",
+               .presence = default_value("adiabatic"), .choices = {"adiabatic", "isothermal"},
+               .doc = "adiabatic: ideal gas P = (gamma - 1) rho u, thermal energy evolved; "
+                      "isothermal: P = c_s^2 rho, no thermal evolution, viscous heating removed "
+                      "(conservation.txt E_out); density-entropy, pressure-entropy or morris96."});
+  t.push_back({.name = "IsothermalSoundSpeed", .type = Type::real, .unit = "internal velocity",
+               .presence = optional("required with EquationOfState isothermal, else not allowed"),
+               .min = above(0.0), .doc = "Sound speed c_s of the isothermal gas."});
 }
 
 void append_viscosity(std::vector<Spec>& t) {

@@ -6,8 +6,8 @@ void DrivingWork::before(const Particles& p, std::size_t owned) {
   for (int a = 0; a < 3; ++a) vel_[a].assign(p.vel[a].begin(), p.vel[a].begin() + owned);
 }
 
-double DrivingWork::after(const Particles& p) const {
-  double work = 0.0;
+KickEnergy DrivingWork::after(const Particles& p) const {
+  KickEnergy e;
   for (std::size_t i = 0; i < vel_[0].size(); ++i) {
     double dv_acc = 0.0, acc2 = 0.0, drive_vbar = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -15,9 +15,12 @@ double DrivingWork::after(const Particles& p) const {
       acc2 += p.acc[a][i] * p.acc[a][i];
       drive_vbar += p.drive_acc[a][i] * 0.5 * (p.vel[a][i] + vel_[a][i]);
     }
-    if (acc2 > 0.0) work += p.mass[i] * drive_vbar * (dv_acc / acc2);
+    if (!(acc2 > 0.0)) continue;
+    const double tau = dv_acc / acc2;
+    e.driving_work += p.mass[i] * drive_vbar * tau;
+    e.heat_removed += p.mass[i] * p.heat_removed[i] * tau;
   }
-  return work;
+  return e;
 }
 
 }  // namespace psph

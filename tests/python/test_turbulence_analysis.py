@@ -59,8 +59,15 @@ def test_mach_number_of_a_known_field():
     n = 1000
     vel = rng.normal(size=(n, 3))
     vel *= 0.3 / np.sqrt(np.mean(np.sum(vel**2, axis=1)))  # rms speed 0.3
-    gamma = 1.01
-    u = np.full(n, 4.0 / (gamma * (gamma - 1.0)))  # c = 2
     snap = Snapshot(time=0.0, box=np.ones(3), units=GADGET_UNITS, ids=np.arange(n),
-                    pos=rng.random((n, 3)), vel=vel, mass=np.full(n, 1.0 / n), u=u)
-    assert turbulence.mach_number(snap, gamma) == pytest.approx(0.15, rel=1e-12)
+                    pos=rng.random((n, 3)), vel=vel, mass=np.full(n, 1.0 / n), u=np.full(n, 4.0))
+    assert turbulence.mach_number(snap, 2.0) == pytest.approx(0.15, rel=1e-12)
+
+
+def test_energy_closure_is_the_largest_residual_over_the_injected_energy():
+    t = np.linspace(0.0, 1.0, 11)
+    e_in, e_out = 2.0 * t, 0.5 * t
+    log = {"E_tot": 1.0 + e_in - e_out, "E_in": e_in, "E_out": e_out}
+    assert turbulence.energy_closure(log) == 0.0
+    log["E_tot"] = log["E_tot"] + 1e-3 * np.sin(np.pi * t)  # largest 1e-3 at t = 0.5
+    assert turbulence.energy_closure(log) == pytest.approx(1e-3 / 2.0, rel=1e-12)

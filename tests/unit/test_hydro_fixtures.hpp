@@ -1,6 +1,7 @@
 #pragma once
 // Shared set-up of the hydro tests: disordered particle sets, the six exact schemes, and one
 // density + force evaluation through the public interface (Octree + make_hydro_solver).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -26,7 +27,11 @@ struct Scheme {
   SphFormulation formulation;
   SmoothingLengthWeight h_weight;
   std::string name;
+  EquationOfState eos = EquationOfState::adiabatic;
 };
+
+// c_s of the isothermal schemes: not 1, so that a c_s^2 lost or doubled shows.
+inline constexpr double isothermal_test_sound_speed = 0.7;
 
 inline std::vector<Scheme> exact_schemes() {
   using F = SphFormulation;
@@ -37,6 +42,17 @@ inline std::vector<Scheme> exact_schemes() {
           {F::pressure_energy, W::number, "pressure_energy_number"},
           {F::pressure_entropy, W::same, "pressure_entropy_same"},
           {F::pressure_entropy, W::number, "pressure_entropy_number"}};
+}
+
+// The entropy formulations with isothermal gas (gamma = 1, A = c_s^2; gas_law.hpp).
+inline std::vector<Scheme> isothermal_schemes() {
+  using F = SphFormulation;
+  using W = SmoothingLengthWeight;
+  const EquationOfState iso = EquationOfState::isothermal;
+  return {{F::density_entropy, W::same, "isothermal_density_entropy_same", iso},
+          {F::density_entropy, W::number, "isothermal_density_entropy_number", iso},
+          {F::pressure_entropy, W::same, "isothermal_pressure_entropy_same", iso},
+          {F::pressure_entropy, W::number, "isothermal_pressure_entropy_number", iso}};
 }
 
 inline void PrintTo(const Scheme& s, std::ostream* os) { *os << s.name; }
@@ -52,6 +68,8 @@ inline HydroConfig config_for(const Scheme& s) {
   cfg.kernel = KernelType::cubic_spline;
   cfg.num_ngb = 32.0;
   cfg.max_ngb_deviation = 1e-10;
+  cfg.eos = s.eos;
+  if (s.eos == EquationOfState::isothermal) cfg.isothermal_sound_speed = isothermal_test_sound_speed;
   return cfg;
 }
 
@@ -120,8 +138,11 @@ inline void evaluate(HydroSolver& solver, Particles& p, Octree& tree, const Box&
   solver.forces(p, tree, box, all);
 }
 
-// Prepares a particle set whose entropy/internal_energy fields hold the state to evolve.
+// Prepares a particle set whose entropy/internal_energy fields hold the state to evolve
+// (isothermal gas: A = c_s^2 whatever they hold).
 inline void start_state(Particles& p, const HydroConfig& cfg) {
+  if (cfg.eos == EquationOfState::isothermal)
+    std::fill(p.entropy.begin(), p.entropy.end(), cfg.gas().isothermal_c2);
   initialize_alpha(p, cfg.viscosity);
   synchronize_predicted(p, all_indices(p), evolved_variable(cfg.formulation));
 }

@@ -2,7 +2,9 @@
 // (Hopkins 2012 eq. 3) to machine precision, m_i dv_i/dt = sum_j P_j d(dV_j)/d(r_i). The right
 // side is evaluated here by central finite differences of brute-force kernel-sum volumes
 // (all particles, minimum image; no code under test involved except the kernel shape), the
-// left side is the code's force loop with the viscosity off.
+// left side is the code's force loop with the viscosity off. The isothermal schemes are the
+// limit gamma = 1, A = c_s^2 of the entropy formulations (docs/equations.md): x = m c_s^2
+// (pressure-entropy) or m, P = c_s^2 m / dV.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,18 +19,24 @@
 namespace psph::test {
 namespace {
 
+// The exponent of P = A rho_bar^gamma: 1 for isothermal gas.
+double eos_gamma(const HydroConfig& cfg) {
+  return cfg.eos == EquationOfState::isothermal ? 1.0 : cfg.gamma;
+}
+
 // Kernel-sum volumes dV_j = x_j / y_j(h_j) by brute force, for given positions.
 class ReferenceVolumes {
  public:
   ReferenceVolumes(const Particles& p, const Box& box, const HydroConfig& cfg)
       : box_(box), num_ngb_(cfg.num_ngb), x_(p.size()), xtilde_(p.size()) {
+    const double gamma = eos_gamma(cfg);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const double thermal = p.entropy[i];  // == internal_energy in these ICs
+      const double thermal = p.entropy[i];  // == internal_energy in these ICs (or c_s^2)
       // x_i of Hopkins (2012) eq. 14, 15, 19 (docs/equations.md table)
       x_[i] = cfg.formulation == SphFormulation::pressure_energy
-                  ? (cfg.gamma - 1.0) * p.mass[i] * thermal
+                  ? (gamma - 1.0) * p.mass[i] * thermal
               : cfg.formulation == SphFormulation::pressure_entropy
-                  ? p.mass[i] * std::pow(thermal, 1.0 / cfg.gamma)
+                  ? p.mass[i] * std::pow(thermal, 1.0 / gamma)
                   : p.mass[i];
       xtilde_[i] = cfg.h_weight == SmoothingLengthWeight::same ? x_[i] : 1.0;
     }
@@ -96,12 +104,13 @@ double max_gradient_error(const GradientCase& c) {
   const Particles& p = c.p;
   const ReferenceVolumes ref(p, c.box, c.cfg);
   std::vector<double> pressure(p.size()), h(p.size());
+  const double gamma = eos_gamma(c.cfg);
   for (std::size_t j = 0; j < p.size(); ++j) {
     const double rho_bar = p.mass[j] / ref.volume(p.pos, j, p.h[j], &h[j]);
     // P = (gamma-1) u m / dV or A (m / dV)^gamma (Hopkins 2012 §2.1)
     pressure[j] = c.cfg.formulation == SphFormulation::pressure_energy
-                      ? (c.cfg.gamma - 1.0) * p.entropy[j] * rho_bar
-                      : p.entropy[j] * std::pow(rho_bar, c.cfg.gamma);
+                      ? (gamma - 1.0) * p.entropy[j] * rho_bar
+                      : p.entropy[j] * std::pow(rho_bar, gamma);
     // Roundoff check: the code's h solve (tolerance 1e-10 on N ~ 32) agrees to ~1e-12.
     EXPECT_NEAR(p.h[j], h[j], 1e-9 * h[j]);
   }
@@ -136,7 +145,7 @@ TEST_P(HydroGradient, ForceIsTheGradientOfTheThermalEnergy) {
   ASSERT_GE(*h_max / *h_min, 2.0) << "the set-up must exercise the grad-h terms";
   ASSERT_LT(*h_max, 0.5) << "kernels must be smaller than half the periodic box";
   const double err = max_gradient_error(c);
-  std::printf("[ gradient ] %-26s h_max/h_min = %.2f  max relative error = %.2e\n",
+  std::printf("[ gradient ] %-34s h_max/h_min = %.2f  max relative error = %.2e\n",
               GetParam().name.c_str(), *h_max / *h_min, err);
   // Central differences with eps = 1e-5 h: truncation ~1e-10 (measured: the error falls 100x
   // from eps = 1e-4 h), roundoff ~1e-11; 1e-6 leaves a wide margin.
@@ -147,12 +156,14 @@ TEST_P(HydroGradient, ForceIsTheGradientOfTheThermalEnergy) {
 // test must see it (the grad-h correction is O(1e-2..1e-1) of the force on this set-up).
 TEST_P(HydroGradient, DetectsMissingGradHTerms) {
   const double err = max_gradient_error(make_case(GetParam(), false));
-  std::printf("[ gradient ] %-26s without grad-h terms: max relative error = %.2e\n",
+  std::printf("[ gradient ] %-34s without grad-h terms: max relative error = %.2e\n",
               GetParam().name.c_str(), err);
   EXPECT_GT(err, 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(SixSchemes, HydroGradient, testing::ValuesIn(exact_schemes()),
+                         scheme_name);
+INSTANTIATE_TEST_SUITE_P(Isothermal, HydroGradient, testing::ValuesIn(isothermal_schemes()),
                          scheme_name);
 
 }  // namespace

@@ -214,6 +214,8 @@ TEST(TurbulenceDriving, FieldIsFrozenBetweenUpdatesAndRestoresBitwise) {
   EXPECT_EQ(a.updates(), b.updates());
 }
 
+// The driving's share of each kick's kinetic-energy change, and the heat an isothermal gas
+// removes over the kick's (recovered) length.
 TEST(DrivingWork, IsTheDrivingShareOfTheKineticEnergyChangeOfAKick) {
   Particles p;
   p.resize(50);
@@ -228,10 +230,11 @@ TEST(DrivingWork, IsTheDrivingShareOfTheKineticEnergyChangeOfAKick) {
       p.acc[a][i] = p.drive_acc[a][i] + u(rng);  // hydro part + driving part
     }
     tau[i] = 0.01 * (1.0 + u(rng));
+    p.heat_removed[i] = 1.0 + u(rng);
   }
   DrivingWork work;
   work.before(p, p.size());
-  double expect = 0.0, total = 0.0;
+  double expect = 0.0, heat = 0.0, total = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     double drive = 0.0, before = 0.0, after = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -242,8 +245,11 @@ TEST(DrivingWork, IsTheDrivingShareOfTheKineticEnergyChangeOfAKick) {
       after += p.vel[a][i] * p.vel[a][i];
     }
     expect += p.mass[i] * drive;
+    heat += p.mass[i] * p.heat_removed[i] * tau[i];
     total += 0.5 * p.mass[i] * (after - before);
   }
   // tau is recovered from velocity differences of size ~1e-2 |v|: ~1e-14 relative.
-  EXPECT_NEAR(work.after(p), expect, 1e-12 * std::abs(total));
+  const KickEnergy e = work.after(p);
+  EXPECT_NEAR(e.driving_work, expect, 1e-12 * std::abs(total));
+  EXPECT_NEAR(e.heat_removed, heat, 1e-12 * heat);
 }

@@ -4,7 +4,7 @@
 //               TotalMass, PhysicsKeys, PhysicsKeysChecksum (attributes)
 //   /Run        Time, Step, SnapshotNumber, NextSnapshotTime, ParticleUpdates, SegmentBegin,
 //               SegmentEnd, TimelineTick, BoxSize, PeriodicBox, StartParticleCount,
-//               StartTotalMass, EnergyIn (attributes); DrivingState (uint64 words of the
+//               StartTotalMass, EnergyIn, EnergyOut (attributes); DrivingState (uint64 words of the
 //               turbulence driving's state, DrivingStateBytes long; only with driving)
 //   /Particles  one rank-1 dataset per name of Particles::field_names ("id", "pos.x", ...): the
 //               particles the rank owns, in their array order (float64; id uint64)
@@ -39,7 +39,8 @@ namespace psph {
 
 // Bumped whenever the layout or the meaning of any saved value changes; a set of another
 // version is refused.
-inline constexpr int restart_format_version = 3;  // 2: ghosts and domain state; 3: driving, /Tree
+// 2: ghosts and domain state; 3: driving, /Tree; 4: EnergyOut, the heat_removed field
+inline constexpr int restart_format_version = 4;
 
 struct RestartHeader {
   int format_version = restart_format_version;
@@ -65,6 +66,7 @@ struct RestartRun {
   Box box;
   ParticleTotals start;  // at the start of the run, what check_particle_totals compares with
   double energy_in = 0.0;           // the driving work so far (conservation E_in)
+  double energy_out = 0.0;          // the heat an isothermal gas removed so far (E_out)
   std::vector<std::byte> driving;   // TurbulenceDriving::state(); empty without driving
 };
 

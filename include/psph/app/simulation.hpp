@@ -58,7 +58,7 @@ class Simulation {
   double density_within_halo(const std::vector<std::uint32_t>& owned);
   void force_phase(const std::vector<std::uint32_t>& owned);
   template <class Kicks>
-  void kicks(Kicks&& k);  // k(), the driving's work in its kicks added to energy_in_ (collective)
+  void kicks(Kicks&& k);  // k(); its driving work, heat removed to energy_in_, _out_ (collective)
   void begin_segment();
   void step();
   void compute_hydro(const std::vector<std::uint32_t>& active);
@@ -103,6 +103,7 @@ class Simulation {
   std::optional<TurbulenceDriving> driving_;  // TurbDriveAcceleration > 0
   DrivingWork kick_work_;
   double energy_in_ = 0.0;       // driving work of the run, all ranks (conservation E_in)
+  double energy_out_ = 0.0;      // heat an isothermal gas removed, all ranks (E_out)
   long last_restart_step_ = -1;  // step of the last restart set written or read
 };
 

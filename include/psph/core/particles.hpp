@@ -40,6 +40,8 @@ struct Particles {
   std::vector<double> dthermal_dt;  // dA/dt or du/dt, whichever the formulation evolves
   std::vector<double> vsig_max;     // largest signal velocity with any neighbour
   Vec3Field drive_acc;              // the turbulence driving's share of acc (zero without it)
+  std::vector<double> heat_removed;  // du/dt of the dissipative heating an isothermal gas
+                                     // gives its heat bath (zero for adiabatic gas)
 
   // --- leapfrog predictions at the current drift time (read by the density and force loops) ---
   Vec3Field vel_pred;                // predicted velocity
@@ -54,7 +56,7 @@ struct Particles {
       for (auto& c : *v) f(c);
     for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
                     &ytilde, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
-                    &dthermal_dt, &vsig_max, &thermal_pred})
+                    &dthermal_dt, &vsig_max, &thermal_pred, &heat_removed})
       f(*s);
   }
   // The same visit, read-only (restart files, checks).
@@ -64,14 +66,14 @@ struct Particles {
   }
   // The name of each array for_each_field() visits, in its order; vector fields per component.
   // A new field needs its name here too (restart files; test_restart_file checks the list).
-  static constexpr std::array<const char*, 34> field_names{
+  static constexpr std::array<const char*, 35> field_names{
       "id",
       "pos.x", "pos.y", "pos.z", "vel.x", "vel.y", "vel.z",
       "acc.x", "acc.y", "acc.z", "vel_pred.x", "vel_pred.y", "vel_pred.z",
       "drive_acc.x", "drive_acc.y", "drive_acc.z",
       "mass", "entropy", "internal_energy", "h", "density", "num_ngb", "weight", "y", "ytilde",
       "gradh", "pressure", "sound_speed", "div_v", "curl_v", "alpha", "dthermal_dt", "vsig_max",
-      "thermal_pred"};
+      "thermal_pred", "heat_removed"};
 
   void resize(std::size_t n) {
     for_each_field([n](auto& field) { field.resize(n); });

@@ -183,9 +183,9 @@ void store_density(Particles& p, std::uint32_t i, const DensitySums& s,
   // a_i = [(h/3 ytilde) dy/dh] / [1 + (h/3 ytilde) dytilde/dh] (docs/equations.md), in sum form.
   p.gradh[i] = cfg.grad_h_terms && s.dytilde_q != 0.0 ? s.dy / s.dytilde_q : 0.0;
   const double rho_bar = p.mass[i] * s.y / p.weight[i];  // m / dV, dV = x / y (Hopkins 2012 eq. 8)
-  const double pressure = consistent_pressure<Form::evolves>(rho_bar, p.thermal_pred[i], cfg.gamma);
-  p.pressure[i] = pressure;
-  p.sound_speed[i] = std::sqrt(cfg.gamma * pressure / rho_bar);  // ideal gas: c^2 = gamma P / rho
+  const GasLaw gas = cfg.gas();
+  p.pressure[i] = gas.pressure<Form::evolves>(rho_bar, p.thermal_pred[i]);
+  p.sound_speed[i] = gas.sound_speed(p.pressure[i], rho_bar);
   p.div_v[i] = s.div / s.rho;
   p.curl_v[i] = std::hypot(s.curl[0], s.curl[1], s.curl[2]) / s.rho;
 }
@@ -256,7 +256,7 @@ double chunk_density(Particles& p, const Octree& tree, const HydroConfig& cfg,
 template <class Form, class K, bool Shock>
 double run_density_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
                         std::span<const std::uint32_t> active) {
-  compute_weights<Form>(p, cfg.gamma);
+  compute_weights<Form>(p, cfg.gas().gamma);
   const LeafGroups groups = group_by_leaf(tree, active);
   std::optional<HFailure> failure;
   double reach = 0.0;

@@ -1,7 +1,8 @@
 #pragma once
 // The force loop, one template for every formulation and kernel: for each active particle, the
 // pair terms of pair_terms.hpp over every neighbour j with r_ij < max(h_i, h_j). Writes acc,
-// dthermal_dt (du/dt or dA/dt) and vsig_max. Needs the density-loop fields of all neighbours.
+// dthermal_dt (du/dt or dA/dt; 0 for isothermal gas), heat_removed and vsig_max. Needs the
+// density-loop fields of all neighbours.
 // With ArtCondScheme price08 also the artificial conduction, a template parameter of the pair
 // loop (the choice is made once per force loop, never per pair).
 #include <algorithm>
@@ -56,9 +57,11 @@ double heating_weight(double x, double y, double a, double gamma) {
 }
 
 template <class Form>
-ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& cfg) {
+ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& cfg,
+                       const GasLaw& gas) {
   const ViscosityConfig& v = cfg.viscosity;
   const double x = p.weight[i];
+  const double dV = x / p.y[i];
   return ForceInput{
       .vx = p.vel_pred[0][i], .vy = p.vel_pred[1][i], .vz = p.vel_pred[2][i],
       .h_inv = 1.0 / p.h[i], .mass = p.mass[i],
@@ -68,8 +71,8 @@ ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& c
       .pressure = p.pressure[i], .rho = p.density[i], .c = p.sound_speed[i],
       .alpha = v.scheme == ViscosityScheme::constant ? v.alpha : p.alpha[i],
       .balsara = pair_shear_limiter(v, p.div_v[i], p.curl_v[i], p.sound_speed[i], p.h[i]),
-      .g = heating_weight<Form>(x, p.y[i], p.gradh[i], cfg.gamma),
-      .u = p.pressure[i] * x / ((cfg.gamma - 1.0) * p.mass[i] * p.y[i])};  // dV = x / y
+      .g = heating_weight<Form>(x, p.y[i], p.gradh[i], gas.gamma),
+      .u = gas.specific_energy(p.pressure[i], dV, p.mass[i])};
 }
 
 // Adds the pair (a = i, b = j) to the sums of i; dx = r_i - r_j, r2 = |dx|^2 > 0. alpha_u: the
@@ -121,17 +124,22 @@ ForceSums particle_sums(const Particles& p, const Octree& tree, const NeighbourB
 }
 
 template <class Form>
-void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, double gamma) {
+void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLaw& gas) {
   const double m_inv = 1.0 / p.mass[i];
   p.acc[0][i] = s.fx * m_inv, p.acc[1][i] = s.fy * m_inv, p.acc[2][i] = s.fz * m_inv;
   p.vsig_max[i] = s.vsig_max;
-  if constexpr (Form::evolves == ThermalVariable::energy) {
+  // Isothermal gas: A = c_s^2 stays, the heat bath takes the dissipative heating (gas_law.hpp),
+  // which the kicks log as the energy that leaves.
+  p.heat_removed[i] = gas.isothermal() ? s.du_dissipative * m_inv : 0.0;
+  if (gas.isothermal()) {
+    p.dthermal_dt[i] = 0.0;
+  } else if constexpr (Form::evolves == ThermalVariable::energy) {
     p.dthermal_dt[i] = (s.du_adiabatic + s.du_dissipative) * m_inv;  // docs/equations.md eq. (3)
   } else {
     // m_i du_i = (dE_th/dA_i) dA_i: viscous and conductive heating into A, conserving energy
     // (formulation.hpp).
     const HeatingState k{.m = p.mass[i], .x = p.weight[i], .y = p.y[i], .A = p.thermal_pred[i],
-                         .a = p.gradh[i], .neighbour_sum = s.heat_sum, .gamma = gamma,
+                         .a = p.gradh[i], .neighbour_sum = s.heat_sum, .gamma = gas.gamma,
                          .h_tracks_x = Form::h_weight::tracks_x};
     p.dthermal_dt[i] = s.du_dissipative / Form::volume::energy_per_entropy(k);
   }
@@ -143,6 +151,7 @@ template <class Form, class K, bool Conduct>
 void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
                     std::span<const std::uint32_t> active, std::span<const ForceInput> inputs) {
   const double alpha_u = cfg.conduction.alpha;
+  const GasLaw gas = cfg.gas();
   const LeafGroups groups = group_by_leaf(tree, active);
   const auto n = static_cast<std::int64_t>(groups.size());
 #pragma omp parallel if (std::ssize(active) >= min_parallel_neighbour_loop)
@@ -157,7 +166,7 @@ void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
             for (const std::uint32_t i : chunk)
               store_forces<Form>(
                   p, i, particle_sums<Form, K, Conduct>(p, tree, block, inputs, i, alpha_u),
-                  cfg.gamma);
+                  gas);
           });
   }
 }
@@ -172,8 +181,9 @@ void force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
   using namespace force_detail;
   const auto n_all = static_cast<std::int64_t>(p.size());
   inputs.resize(p.size());
+  const GasLaw gas = cfg.gas();
 #pragma omp parallel for schedule(static) if (n_all >= min_parallel_particles)
-  for (std::int64_t i = 0; i < n_all; ++i) inputs[i] = force_input<Form>(p, i, cfg);
+  for (std::int64_t i = 0; i < n_all; ++i) inputs[i] = force_input<Form>(p, i, cfg, gas);
   if (cfg.conduction.scheme == ConductionScheme::price08)
     run_force_loop<Form, K, true>(p, tree, cfg, active, inputs);
   else

@@ -9,14 +9,6 @@
 
 namespace psph {
 
-// Pressure consistent with the evolved variable, from rho_bar = m / dV (Hopkins 2012 §2.1):
-// P = A rho_bar^gamma (entropy) or P = (gamma - 1) u rho_bar (energy).
-template <ThermalVariable T>
-inline double consistent_pressure(double rho_bar, double thermal, double gamma) {
-  if constexpr (T == ThermalVariable::entropy) return thermal * std::pow(rho_bar, gamma);
-  else return (gamma - 1.0) * thermal * rho_bar;
-}
-
 // What the conversion of a heating rate into dA/dt needs to know of particle k: the thermal
 // energy E_th = sum_i P_i dV_i / (gamma - 1) changes by (dE_th/dA_k) dA_k when A_k changes at
 // fixed positions, and m_k du_k = (dE_th/dA_k) dA_k conserves energy exactly.

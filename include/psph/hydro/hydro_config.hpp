@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "psph/core/thermal_variable.hpp"
+#include "psph/hydro/gas_law.hpp"
 #include "psph/kernels/kernel.hpp"
 
 namespace psph {
@@ -19,6 +20,9 @@ enum class SphFormulation {
 // xtilde of the smoothing-length constraint (SmoothingLengthWeight): "same" = x, "number" = 1.
 enum class SmoothingLengthWeight { same, number };
 
+// EquationOfState: ideal gas P = (gamma - 1) rho u with its thermal energy evolved, or isothermal
+// gas P = c_s^2 rho with no thermal evolution (gas_law.hpp).
+enum class EquationOfState { adiabatic, isothermal };
 
 // ArtViscScheme: per-particle alpha with the source max(-div v, 0) (Morris & Monaghan 1997) or
 // with the shock indicator d(div v)/dt (Cullen & Dehnen 2010, viscosity_switch.hpp), or
@@ -51,19 +55,35 @@ struct HydroConfig {
   KernelType kernel = KernelType::cubic_spline;
   double num_ngb = 32.0;             // DesNumNgb
   double max_ngb_deviation = 1e-6;   // MaxNumNgbDeviation: |N(h) - N_ngb| accepted
-  double gamma = 5.0 / 3.0;          // GammaAdiabatic
+  double gamma = 5.0 / 3.0;          // GammaAdiabatic (adiabatic gas only)
+  EquationOfState eos = EquationOfState::adiabatic;  // EquationOfState
+  double isothermal_sound_speed = 0.0;               // IsothermalSoundSpeed (isothermal gas)
   ViscosityConfig viscosity;
   ConductionConfig conduction;
   double courant_fac = 0.075;  // CourantFac: dt = 2 courant_fac h / v_sig (h = support radius)
+
+  // The equation of state of these settings (gas_law.hpp): gamma = 1 and A = c_s^2 for
+  // isothermal gas.
+  GasLaw gas() const {
+    if (eos == EquationOfState::isothermal)
+      return {.gamma = 1.0, .isothermal_c2 = isothermal_sound_speed * isothermal_sound_speed};
+    return {.gamma = gamma, .isothermal_c2 = 0.0};
+  }
 };
 
 ThermalVariable evolved_variable(SphFormulation f);
+
+// Throws std::invalid_argument (one line) for an equation of state the settings cannot use:
+// isothermal gas with pressure-energy (its x = (gamma - 1) m u has no isothermal limit), with
+// price08 conduction (no thermal energy to conduct) or with IsothermalSoundSpeed <= 0.
+void check_equation_of_state(const HydroConfig& cfg);
 
 // Parameter-file names <-> enums; parse_* throw std::invalid_argument naming the bad value.
 SphFormulation parse_sph_formulation(std::string_view name);
 SmoothingLengthWeight parse_smoothing_length_weight(std::string_view name);
 ViscosityScheme parse_viscosity_scheme(std::string_view name);
 ConductionScheme parse_conduction_scheme(std::string_view name);
+EquationOfState parse_equation_of_state(std::string_view name);
 std::string_view formulation_name(SphFormulation f);
 
 }  // namespace psph

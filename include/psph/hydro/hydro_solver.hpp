@@ -34,7 +34,8 @@ class HydroSolver {
   virtual void predict(Particles& p, std::span<const std::uint32_t> which, double dt) = 0;
 };
 
-// Throws std::invalid_argument for a kernel type that has no implementation.
+// Throws std::invalid_argument for a kernel type that has no implementation, or an equation of
+// state the formulation cannot use (check_equation_of_state).
 std::unique_ptr<HydroSolver> make_hydro_solver(const HydroConfig& cfg);
 
 }  // namespace psph

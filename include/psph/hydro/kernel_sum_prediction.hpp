@@ -21,11 +21,12 @@ template <class Form>
 void predict_kernel_sums(Particles& p, std::span<const std::uint32_t> which, double dt,
                          const HydroConfig& cfg) {
   const auto n = static_cast<std::int64_t>(which.size());
+  const GasLaw gas = cfg.gas();
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = which[k];
     const double x_old = p.weight[i];
-    const double x = Form::volume::weight(p.mass[i], p.thermal_pred[i], cfg.gamma);
+    const double x = Form::volume::weight(p.mass[i], p.thermal_pred[i], gas.gamma);
     const double compression = std::exp(-p.div_v[i] * dt);  // dV(t) / dV(t + dt)
     const double ratio = x / x_old;
     p.weight[i] = x;
@@ -34,8 +35,8 @@ void predict_kernel_sums(Particles& p, std::span<const std::uint32_t> which, dou
     p.density[i] *= compression;
     if constexpr (!Form::h_weight::tracks_x) p.gradh[i] *= ratio;
     const double rho_bar = p.mass[i] * p.y[i] / x;  // m / dV (Hopkins 2012 eq. 8)
-    p.pressure[i] = consistent_pressure<Form::evolves>(rho_bar, p.thermal_pred[i], cfg.gamma);
-    p.sound_speed[i] = std::sqrt(cfg.gamma * p.pressure[i] / rho_bar);  // c^2 = gamma P / rho
+    p.pressure[i] = gas.pressure<Form::evolves>(rho_bar, p.thermal_pred[i]);
+    p.sound_speed[i] = gas.sound_speed(p.pressure[i], rho_bar);
   }
 }
 

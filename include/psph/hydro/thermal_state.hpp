@@ -20,7 +20,8 @@ struct ThermalInitOptions {
   std::size_t anderson_memory = 5;
 };
 
-// Sets the evolved variable and thermal_pred from the IC's p.internal_energy. pressure-energy:
+// Sets the evolved variable and thermal_pred from the IC's p.internal_energy. Isothermal gas:
+// A = c_s^2 for every particle, whatever the IC holds (one density update). pressure-energy:
 // thermal_pred = u. Entropy formulations: A_i such that u_i(A) = u_i^IC for every particle,
 // solving ln u_i(A) = ln u_i^IC for z = ln A by the fixed-point map z <- z + ln(u^IC / u(z))
 // (exact in one step for density-entropy, where rho does not depend on A) with Anderson
@@ -41,7 +42,9 @@ void require_positive_internal_energy(const Particles& p, std::size_t owned = SI
 
 // Bookkeeping of the variable that is not evolved, from the density-loop fields (call after
 // density() at a synchronisation point, e.g. before writing a snapshot): entropy formulations
-// set internal_energy = P dV / ((gamma - 1) m); pressure-energy sets entropy = P (dV / m)^gamma.
+// set internal_energy = P dV / ((gamma - 1) m); pressure-energy sets entropy = P (dV / m)^gamma;
+// isothermal gas sets internal_energy = c_s^2 (P = u rho_bar; not the energy the EOM conserves,
+// which conserved_totals() sums).
 void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg);
 // The same for the particles `which` only (those whose state a step checks).
 void update_thermal_bookkeeping(Particles& p, const HydroConfig& cfg,

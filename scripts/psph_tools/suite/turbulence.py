@@ -1,7 +1,8 @@
 """Driven sub-sonic turbulence (Hopkins 2012, section 4.5, Fig. 9): ics/make_turbulence.py,
 params/turbulence.param, identical driving (seed) for density-entropy and pressure-entropy.
 Measures per run: the rms Mach number at every snapshot and its mean over the steady window
-(t >= TimeMax / 2), the driving power eps (slope of E_in), the time-averaged spectra, the
+(t >= TimeMax / 2), the driving power eps (slope of E_in), the closure of the energy
+bookkeeping (E_tot - E_in + E_out against E_in), the time-averaged spectra, the
 flatness of E(k) k^(5/3) over the inertial range (above the driving, below 4 mean h), and the
 two formulations' largest relative difference there. Figures: turbulence_fig9.png (E(k) k^(5/3),
 the Kolmogorov level C_K eps^(2/3), mean h dotted), turbulence_mach.png (Mach history)."""
@@ -23,10 +24,11 @@ FIGURE, MACH_FIGURE = "turbulence_fig9.png", "turbulence_mach.png"
 SIZES = {"ci": (16, 1.5, 16), "small": (64, 25.0, 64), "paper": (128, 25.0, 128)}
 
 
-def turbulence_ic_writer(n, gamma, num_ngb):
-    """A function writing the make_turbulence.py lattice of n^3 particles (c = 1) to a path."""
+def turbulence_ic_writer(n, sound_speed, num_ngb):
+    """A function writing the make_turbulence.py lattice of n^3 particles to a path (its u is
+    unused: the gas is isothermal)."""
     def write(path):
-        ic = make_turbulence.turbulence_particles(n, gamma=gamma, num_ngb=num_ngb)
+        ic = make_turbulence.turbulence_particles(n, sound_speed=sound_speed, num_ngb=num_ngb)
         write_ic(path, ic["pos"], ic["vel"], ic["mass"], ic["u"], 1.0, ic["h"])
     return write
 
@@ -34,23 +36,25 @@ def turbulence_ic_writer(n, gamma, num_ngb):
 def run_metrics(result):
     """Mach history, steady-window means and spectra of one run; returns (metrics, spectra)."""
     params = result.spec.params
-    gamma = float(params["GammaAdiabatic"])
+    sound_speed = float(params["IsothermalSoundSpeed"])
     t_steady = 0.5 * result.spec.time_max
     snaps = [load_snapshot(p) for p in result.snapshots()]
     times = [s.time for s in snaps]
-    mach = [turbulence.mach_number(s, gamma) for s in snaps]
+    mach = [turbulence.mach_number(s, sound_speed) for s in snaps]
     steady = [m for t, m in zip(times, mach) if t >= t_steady]
     window = [turbulence.load_spectra(f) for f in turbulence.spectra_files(result.output)]
     window = [s for s in window if s.time >= t_steady]
     mean = turbulence.mean_spectra(window)
     total_mass = float(np.sum(snaps[-1].mass))
-    eps, eps_err = turbulence.injection_rate(turbulence.run_conservation(result.output), t_steady,
-                                             total_mass)
+    log = turbulence.run_conservation(result.output)
+    eps, eps_err = turbulence.injection_rate(log, t_steady, total_mass)
     inertial = turbulence.inertial_range(mean, float(params["TurbDriveKMax"]))
     steps, updates, psph_wall = run_summary(result.directory / "psph.log")
     metrics = {"times": times, "mach": mach, "mach_steady": float(np.mean(steady)),
                "t_steady": t_steady, "spectra_in_window": len(window),
                "injection_rate": eps, "injection_rate_stderr": eps_err,
+               "energy_in": float(log["E_in"][-1]), "energy_out": float(log["E_out"][-1]),
+               "energy_closure": turbulence.energy_closure(log),
                "kolmogorov_level": turbulence.kolmogorov_level(eps) if eps > 0 else None,
                "mean_h": mean.mean_h, "k": mean.k.tolist(), "E_volume": mean.volume.tolist(),
                "E_mass": mean.mass.tolist(),
@@ -80,7 +84,7 @@ class Turbulence(Problem):
         n, time_max, grid = SIZES[size]
         params |= {"TimeMax": str(time_max), "PowerSpectrumGrid": str(grid),
                    "TimeBetSnapshot": str(min(float(params["TimeBetSnapshot"]), time_max / 8))}
-        writer = turbulence_ic_writer(n, float(params["GammaAdiabatic"]),
+        writer = turbulence_ic_writer(n, float(params["IsothermalSoundSpeed"]),
                                       float(params.get("DesNumNgb", 32)))
         return [RunSpec(f, writer, {**params, "SphFormulation": f}) for f in formulations]
 
