@@ -85,10 +85,17 @@ def mach_number(snap, sound_speed):
     return float(np.sqrt(v2) / sound_speed)
 
 
-def energy_closure(log):
+def energy_closure(log, times=None):
     """Largest |(E_tot - E_in + E_out)(t) - E_tot(0)| over the rows of a conservation table,
-    relative to the energy the driving put in by the end, E_in(t_end) (docs/turbulence.md)."""
+    relative to the energy the driving put in by the end, E_in(t_end) (docs/turbulence.md).
+    With `times` (the snapshot times), only the rows at those times: with individual timesteps
+    only they are synchronisation points, where every particle's kicks are in E_in and E_out
+    (docs/conservation.md)."""
     residual = log["E_tot"] - log["E_in"] + log["E_out"] - log["E_tot"][0]
+    if times is not None:
+        at = np.isclose(log["time"][:, None], np.asarray(times)[None, :], rtol=1e-12,
+                        atol=1e-12).any(axis=1)
+        residual = residual[at]
     return float(np.max(np.abs(residual)) / log["E_in"][-1])
 
 

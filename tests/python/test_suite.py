@@ -217,7 +217,12 @@ def test_suite_ci_sizes_of_sod_sedov_and_kh_share_one_index_page(ci_pages):
     # The driving stirs the ci box from rest to Mach ~0.2 by t = 1.5 (measured 0.19 with
     # TurbDriveAcceleration 0.25) and does work on it.
     assert 0.1 < pe["mach"][-1] < 0.4 and pe["injection_rate"] > 0.0
-    # With uniform A and equal masses the two formulations have the same x (up to a constant)
-    # and the same EOM (docs/turbulence.md); gamma = 1.01 heating perturbs A by ~1e-6 relative,
-    # so their Mach numbers differ far less than 1e-3 (measured 1e-8).
-    assert pe["mach"][-1] == pytest.approx(de["mach"][-1], rel=1e-3)
+    # For isothermal gas pressure-entropy is density-entropy (x = c_s^2 m; docs/equations.md),
+    # and with c_s = 1 even the arithmetic is the same: equal Mach numbers (measured bitwise).
+    assert pe["mach"][-1] == pytest.approx(de["mach"][-1], rel=1e-12)
+    # Energy bookkeeping at the synchronisation points: E_tot - E_in + E_out closes to the KDK
+    # truncation error, measured 5.2e-5 of E_in at CourantFac 0.075 and 4x less at half the
+    # steps (docs/turbulence.md); a bookkeeping error is far larger: one half kick of driving
+    # work not counted is dt / (2 t_end) ~ 1e-3 of E_in, E_out (the viscous heating) is 5%.
+    assert pe["energy_out"] > 0.01 * pe["energy_in"] > 0.0
+    assert pe["energy_closure"] < 2e-4

@@ -68,6 +68,10 @@ def test_energy_closure_is_the_largest_residual_over_the_injected_energy():
     t = np.linspace(0.0, 1.0, 11)
     e_in, e_out = 2.0 * t, 0.5 * t
     log = {"E_tot": 1.0 + e_in - e_out, "E_in": e_in, "E_out": e_out}
-    assert turbulence.energy_closure(log) == 0.0
+    assert turbulence.energy_closure(log) < 1e-15  # roundoff of the sums
     log["E_tot"] = log["E_tot"] + 1e-3 * np.sin(np.pi * t)  # largest 1e-3 at t = 0.5
     assert turbulence.energy_closure(log) == pytest.approx(1e-3 / 2.0, rel=1e-12)
+    log["time"] = t
+    # only the rows at the given (synchronisation) times: t = 0, 0.2, 1 (sin(0.2 pi) = 0.588)
+    assert turbulence.energy_closure(log, [0.0, 0.2, 1.0]) == pytest.approx(
+        1e-3 * np.sin(0.2 * np.pi) / 2.0, rel=1e-12)

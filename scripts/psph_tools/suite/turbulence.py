@@ -54,7 +54,7 @@ def run_metrics(result):
                "t_steady": t_steady, "spectra_in_window": len(window),
                "injection_rate": eps, "injection_rate_stderr": eps_err,
                "energy_in": float(log["E_in"][-1]), "energy_out": float(log["E_out"][-1]),
-               "energy_closure": turbulence.energy_closure(log),
+               "energy_closure": turbulence.energy_closure(log, times),
                "kolmogorov_level": turbulence.kolmogorov_level(eps) if eps > 0 else None,
                "mean_h": mean.mean_h, "k": mean.k.tolist(), "E_volume": mean.volume.tolist(),
                "E_mass": mean.mass.tolist(),
