@@ -9,8 +9,9 @@
 namespace psph {
 namespace {
 
-// EquationOfState and IsothermalSoundSpeed: the sound speed given iff the gas is isothermal, and
-// an isothermal gas only where it is defined (check_equation_of_state) and never heated.
+// EquationOfState and IsothermalSoundSpeed: the sound speed given iff the gas is isothermal (and
+// GammaAdiabatic then not), an isothermal gas only where it is defined (check_equation_of_state)
+// and never heated.
 void read_equation_of_state(const params::ParamSet& params, HydroConfig& cfg) {
   cfg.eos = parse_equation_of_state(params.text("EquationOfState"));
   const bool isothermal = cfg.eos == EquationOfState::isothermal;
@@ -23,6 +24,10 @@ void read_equation_of_state(const params::ParamSet& params, HydroConfig& cfg) {
                                  "isothermal (here adiabatic)",
                                  params.key_location("IsothermalSoundSpeed")));
   if (!isothermal) return;
+  if (params.given("GammaAdiabatic"))
+    throw InputError(fmt::format("{}: GammaAdiabatic: not used by isothermal gas (EquationOfState "
+                                 "isothermal; P = c_s^2 rho)",
+                                 params.key_location("GammaAdiabatic")));
   cfg.isothermal_sound_speed = params.real("IsothermalSoundSpeed");
   try {
     check_equation_of_state(cfg);

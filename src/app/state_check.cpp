@@ -20,7 +20,7 @@ using Vector = Vec3Field Particles::*;
 constexpr std::array<std::pair<Vector, const char*>, 5> vector_names{{
     {&Particles::pos, "pos"}, {&Particles::vel, "vel"}, {&Particles::acc, "acc"},
     {&Particles::vel_pred, "vel_pred"}, {&Particles::drive_acc, "drive_acc"}}};
-constexpr std::array<std::pair<Scalar, const char*>, 18> scalar_names{{
+constexpr std::array<std::pair<Scalar, const char*>, 19> scalar_names{{
     {&Particles::mass, "mass"}, {&Particles::entropy, "entropy"},
     {&Particles::internal_energy, "internal_energy"}, {&Particles::h, "h"},
     {&Particles::density, "density"}, {&Particles::num_ngb, "num_ngb"},
@@ -29,7 +29,7 @@ constexpr std::array<std::pair<Scalar, const char*>, 18> scalar_names{{
     {&Particles::sound_speed, "sound_speed"}, {&Particles::div_v, "div_v"},
     {&Particles::curl_v, "curl_v"}, {&Particles::alpha, "alpha"},
     {&Particles::dthermal_dt, "dthermal_dt"}, {&Particles::vsig_max, "vsig_max"},
-    {&Particles::thermal_pred, "thermal_pred"}}};
+    {&Particles::thermal_pred, "thermal_pred"}, {&Particles::heat_removed, "heat_removed"}}};
 
 // Fields that must be strictly positive: h, mass, A, u and the predicted A or u.
 constexpr std::array<Scalar, 5> positive_fields{&Particles::h, &Particles::mass,

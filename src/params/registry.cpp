@@ -81,7 +81,7 @@ void append_sph(std::vector<Spec>& t) {
   t.push_back({.name = "GammaAdiabatic", .type = Type::real, .unit = "",
                .presence = default_value("1.6666666666666667"), .min = above(1.0),
                .doc = "Adiabatic index gamma of the ideal-gas equation of state (EquationOfState "
-                      "adiabatic; unused by isothermal gas)."});
+                      "adiabatic; not allowed with isothermal gas)."});
   t.push_back({.name = "EquationOfState", .type = Type::choice, .unit = "",
                .presence = default_value("adiabatic"), .choices = {"adiabatic", "isothermal"},
                .doc = "adiabatic: ideal gas P = (gamma - 1) rho u, thermal energy evolved; "

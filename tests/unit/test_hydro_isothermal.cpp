@@ -305,6 +305,9 @@ TEST(IsothermalParams, BadCombinationsNameFileLineAndKey) {
   expect_message(config_error(kRequired + "EquationOfState isothermal\nIsothermalSoundSpeed 1\n"
                               "InjectionEnergy 2\n"),
                  "run.param:6: InjectionEnergy: ", "cannot be heated");
+  expect_message(config_error(kRequired + "GammaAdiabatic 1.4\nEquationOfState isothermal\n"
+                              "IsothermalSoundSpeed 1\n"),
+                 "run.param:4: GammaAdiabatic: ", "not used by isothermal gas");
   try {
     params::parse_params(kRequired + "EquationOfState isothermal\nIsothermalSoundSpeed 0\n",
                          "run.param");
