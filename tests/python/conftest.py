@@ -89,6 +89,33 @@ def run_psph():
     return _run_psph
 
 
+def continue_psph_run(workdir, time_max_before, time_max_after):
+    """Continue the run_psph run in workdir (TimeMax time_max_before, a restart set written at its
+    end) to time_max_after with psph -r, one rank and one thread; asserts it succeeds."""
+    import subprocess
+
+    param_file = Path(workdir) / "run.param"
+    param_file.write_text(param_file.read_text().replace(f"TimeMax {time_max_before}",
+                                                         f"TimeMax {time_max_after}"))
+    cmd = mpirun_command(1, [str(psph_binary()), str(param_file), "-r"], direct_single_rank=True)
+    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True,
+                            env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin",
+                                 "OMPI_MCA_sharedfp": "^sm"})
+    assert result.returncode == 0, result.stderr
+
+
+@pytest.fixture(scope="session")
+def turbulence_ic(tmp_path_factory):
+    """The ics/make_turbulence.py lattice of 12^3 particles at rest (c = 1 for gamma 5/3)."""
+    from ics.gadget_hdf5 import write_ic
+    from ics.make_turbulence import turbulence_particles
+
+    path = tmp_path_factory.mktemp("turb_ic") / "ic.hdf5"
+    p = turbulence_particles(12)
+    write_ic(path, p["pos"], p["vel"], p["mass"], p["u"], 1.0, p["h"])
+    return path
+
+
 @pytest.fixture(scope="session")
 def sedov_ci_ic(tmp_path_factory):
     """The cold 32^3 Sedov lattice (ics/make_sedov.py --size ci --energy 0; psph injects E)."""

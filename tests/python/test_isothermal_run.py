@@ -18,17 +18,12 @@ isothermal meaning of Entropy, Pressure and InternalEnergy (docs/snapshot-format
 
 One thread, one rank, so psph is deterministic.
 """
-import subprocess
-
 import h5py
 import numpy as np
 import pytest
 
-from conftest import psph_binary
-from ics.gadget_hdf5 import write_ic
-from ics.make_turbulence import turbulence_particles
+from conftest import continue_psph_run
 from psph_tools.conservation import load_conservation
-from psph_tools.mpirun import mpirun_command
 from psph_tools.turbulence import energy_closure
 
 C_S = 0.3  # Mach ~1 by the end: shocks, so the viscosity removes a fair share
@@ -42,17 +37,10 @@ CLOSURE_TOL = 1e-6  # of E_in, on the residual extrapolated to dt -> 0
 
 
 @pytest.fixture(scope="module")
-def ic(tmp_path_factory):
-    path = tmp_path_factory.mktemp("iso_ic") / "ic.hdf5"
-    p = turbulence_particles(12)
-    write_ic(path, p["pos"], p["vel"], p["mass"], p["u"], 1.0, p["h"])
-    return path
-
-
-@pytest.fixture(scope="module")
-def runs(tmp_path_factory, ic, run_psph):
-    return {dt: run_psph(tmp_path_factory.mktemp(f"iso_{dt}"), ic, MaxSizeTimestep=dt, **PARAMS)
-            for dt in STEPS}
+def runs(tmp_path_factory, turbulence_ic, run_psph):
+    """The IC's u is unused by isothermal gas."""
+    return {dt: run_psph(tmp_path_factory.mktemp(f"iso_{dt}"), turbulence_ic, MaxSizeTimestep=dt,
+                         **PARAMS) for dt in STEPS}
 
 
 def residual(log):
@@ -90,14 +78,9 @@ def test_snapshot_holds_the_isothermal_state(runs):
         assert f["HydroScheme"].attrs["Adiabatic index"] == 1.0
 
 
-def test_continued_run_keeps_e_out(tmp_path, ic, run_psph, runs):
-    first = run_psph(tmp_path, ic, MaxSizeTimestep=STEPS[0], **(PARAMS | {"TimeMax": "0.3"}))
-    param_file = tmp_path / "run.param"
-    param_file.write_text(param_file.read_text().replace("TimeMax 0.3", "TimeMax 0.6"))
-    cmd = mpirun_command(1, [str(psph_binary()), str(param_file), "-r"], direct_single_rank=True)
-    result = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True,
-                            env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin",
-                                 "OMPI_MCA_sharedfp": "^sm"})
-    assert result.returncode == 0, result.stderr
+def test_continued_run_keeps_e_out(tmp_path, turbulence_ic, run_psph, runs):
+    first = run_psph(tmp_path, turbulence_ic, MaxSizeTimestep=STEPS[0],
+                     **(PARAMS | {"TimeMax": "0.3"}))
+    continue_psph_run(tmp_path, "0.3", "0.6")
     reference = (runs[STEPS[0]] / "conservation.txt").read_bytes()
     assert (first / "conservation.txt").read_bytes() == reference

@@ -5,17 +5,12 @@ is a function of position and of the OU state, which every rank evolves alike).
 
 One thread per rank, so psph is deterministic.
 """
-import subprocess
-
 import h5py
 import numpy as np
 import pytest
 
-from conftest import psph_binary
-from ics.gadget_hdf5 import write_ic
-from ics.make_turbulence import turbulence_particles
+from conftest import continue_psph_run
 from psph_tools.conservation import load_conservation
-from psph_tools.mpirun import mpirun_command
 from psph_tools.rank_comparison import compare_runs
 
 PARAMS = {"TimeMax": "0.3", "TimeBetSnapshot": "0.15", "MaxSizeTimestep": "0.01",
@@ -30,11 +25,8 @@ ACROSS_RANKS_RTOL = 1e-9
 
 
 @pytest.fixture(scope="module")
-def ic(tmp_path_factory):
-    path = tmp_path_factory.mktemp("turb_ic") / "ic.hdf5"
-    p = turbulence_particles(12)
-    write_ic(path, p["pos"], p["vel"], p["mass"], p["u"], 1.0, p["h"])
-    return path
+def ic(turbulence_ic):
+    return turbulence_ic
 
 
 @pytest.fixture(scope="module")
@@ -61,13 +53,7 @@ def test_driving_injects_energy_and_spectra_are_written(reference):
 
 def test_continued_run_is_bitwise_the_uninterrupted_one(tmp_path, ic, run_psph, reference):
     first = run_psph(tmp_path, ic, **(PARAMS | {"TimeMax": "0.15"}))
-    param_file = tmp_path / "run.param"
-    param_file.write_text(param_file.read_text().replace("TimeMax 0.15", "TimeMax 0.3"))
-    cmd = mpirun_command(1, [str(psph_binary()), str(param_file), "-r"], direct_single_rank=True)
-    result = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True,
-                            env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin",
-                                 "OMPI_MCA_sharedfp": "^sm"})
-    assert result.returncode == 0, result.stderr
+    continue_psph_run(tmp_path, "0.15", "0.3")
     assert (first / "conservation.txt").read_bytes() == (reference / "conservation.txt").read_bytes()
     with h5py.File(first / "snapshot_002.hdf5") as a, h5py.File(reference / "snapshot_002.hdf5") as b:
         for name in ("Coordinates", "Velocities", "Entropy", "SmoothingLength"):
