@@ -18,6 +18,10 @@ set(PSPH_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address;undefined (PSPH_FUZZ implies address;undefined)")
 
 add_compile_options(-Wall -Wextra)
+# psph never traps on floating-point exceptions and never reads errno after sqrt: this lets GCC
+# compute both sides of a select and keep sqrt inline, so that the neighbour loops (masked lanes)
+# vectorise. Values are unchanged (no reassociation or approximation, unlike -ffast-math).
+add_compile_options(-fno-trapping-math -fno-math-errno)
 if(PSPH_NATIVE)
   add_compile_options(-march=native)
 endif()

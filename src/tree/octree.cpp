@@ -235,11 +235,12 @@ void Octree::gather_walk(const OctreeNode& target, double reach, double margin,
                node_limit * node_limit;
       },
       [&](const OctreeNode& node) {
+        out.make_room(node.end - node.begin);
         for (std::uint32_t k = node.begin; k < node.end; ++k) {
           const OctreeNode point{{pos_[0][k], pos_[1][k], pos_[2][k]}, zero, 0.0, 0, 0, 0, true};
           const double lim = limit(h_[k]);
-          if (box_distance2<Wrap>(point, target.box_centre, target.box_half, margin) < lim * lim)
-            out.push(order_[k], pos_[0][k], pos_[1][k], pos_[2][k], h_[k]);
+          const double d2 = box_distance2<Wrap>(point, target.box_centre, target.box_half, margin);
+          out.append_if(d2 < lim * lim, order_[k], pos_[0][k], pos_[1][k], pos_[2][k], h_[k]);
         }
       });
 }

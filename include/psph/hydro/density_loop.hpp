@@ -12,6 +12,7 @@
 #include <optional>
 #include <iterator>
 #include <span>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -66,15 +67,17 @@ void compute_weights(Particles& p, double gamma) {
 template <class Form>
 void gather_candidates(const Octree& tree, const Particles& p, std::uint32_t i, double radius,
                        const NeighbourBlock& block, NeighbourCandidates& c) {
-  c.clear(radius);
-  const auto push = [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-    c.push(j, dx, dy, dz, r2, Form::h_weight::tilde(p.weight[j]));
-  };
+  c.radius = radius;
   const std::array<double, 3> x{p.pos[0][i], p.pos[1][i], p.pos[2][i]};
-  if (radius <= block.reach)
-    scan_block(tree.box(), block, x, radius, push);
-  else
-    tree.for_each_within(x, radius, push);
+  if (radius <= block.reach) {
+    select_within(tree.box(), block, x, radius, c.list);
+  } else {
+    c.list.clear();
+    tree.for_each_within(x, radius, [&c](std::uint32_t j, double dx, double dy, double dz,
+                                         double r2) { c.list.push(j, dx, dy, dz, r2); });
+  }
+  const double* const weight = p.weight.data();
+  c.finish([weight](std::uint32_t j) { return Form::h_weight::tilde(weight[j]); });
 }
 
 // Solves the constraint of particle i starting from p.h[i]; re-gathers if h leaves the list.
@@ -92,25 +95,22 @@ HStatus solve_h(const Octree& tree, const Particles& p, std::uint32_t i, const H
   return status;
 }
 
-// Adds neighbour j (mass m_j, velocity difference dv = v_j - v_i, separation n) to the velocity
-// sums; g = m_j w'(q) / r. Full gradient tensor and div a with the shock indicator, else div, curl.
-template <bool Shock>
-inline void add_velocity_terms(const Particles& p, std::uint32_t i, std::uint32_t j,
-                               const std::array<double, 3>& dx, double r, double g,
-                               const std::array<double, 3>& dv, DensitySums& s) {
-  if constexpr (Shock) {
+// The Cullen & Dehnen (2010) sums (ShockSums) over the candidates within h: the full gradient
+// tensor, div a and the approach speed; g = m_j w'(q) / r as kernel_sums() gives it.
+inline void add_shock_terms(const Particles& p, std::uint32_t i, const NeighbourCandidates& c,
+                            double h_inv, std::span<const double> g, ShockSums& s) {
+  for (std::size_t m = 0; m < c.size(); ++m) {
+    if (!(c.r[m] * h_inv < 1.0) || c.r[m] == 0.0) continue;  // the lanes kernel_sums() masks
+    const std::uint32_t j = c.list.index[m];
+    const std::array<double, 3> dx{c.list.dx[m], c.list.dy[m], c.list.dz[m]};
+    std::array<double, 3> dv{}, da{};
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) s.shock.grad_v[3 * a + b] += g * dv[b] * dx[a];
-    double da_dx = 0.0;
-    for (int a = 0; a < 3; ++a) da_dx += (p.acc[a][j] - p.acc[a][i]) * dx[a];
-    s.shock.div_a += g * da_dx;
-    const double w = -(dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]) / r;  // v_ij . r_ij / r
-    s.shock.approach = std::max(s.shock.approach, -w);
-  } else {
-    s.div += g * (dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]);
-    s.curl[0] += g * (dv[2] * dx[1] - dv[1] * dx[2]);
-    s.curl[1] += g * (dv[0] * dx[2] - dv[2] * dx[0]);
-    s.curl[2] += g * (dv[1] * dx[0] - dv[0] * dx[1]);
+      dv[a] = p.vel_pred[a][j] - p.vel_pred[a][i], da[a] = p.acc[a][j] - p.acc[a][i];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) s.grad_v[3 * a + b] += g[m] * dv[b] * dx[a];
+    s.div_a += g[m] * (da[0] * dx[0] + da[1] * dx[1] + da[2] * dx[2]);
+    const double w = -(dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]) / c.r[m];  // v_ij . r_ij / r
+    s.approach = std::max(s.approach, -w);
   }
 }
 
@@ -132,28 +132,50 @@ inline void finish_velocity_terms(double h_inv4, DensitySums& s) {
 // The sums of DensitySums over the candidates within h (docs/equations.md, volumes). Velocity
 // derivatives are the standard SPH estimates, e.g. div v_i = (1/rho_i) sum_j m_j (v_j - v_i) .
 // grad_i W_ij(h_i) and curl v_i = (1/rho_i) sum_j m_j (v_j - v_i) x grad_i W_ij(h_i) (Monaghan
-// 1992, ARA&A 30, 543, §2); the tensor V and div a likewise.
+// 1992, ARA&A 30, 543, §2); the tensor V and div a likewise. One vectorised pass: candidates
+// beyond h are masked lanes (kernel at q = 0, dropped); g_m = m_j w' / r kept in `g` (scratch).
 template <class Form, class K, bool Shock>
 DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCandidates& c,
-                        double h) {
-  DensitySums s;
+                        double h, std::vector<double>& g) {
   const double h_inv = 1.0 / h;
   const double vx = p.vel_pred[0][i], vy = p.vel_pred[1][i], vz = p.vel_pred[2][i];
-  for (std::size_t m = 0; m < c.size(); ++m) {
-    const double r = c.r[m], q = r * h_inv;
-    if (q >= 1.0) continue;
-    const std::uint32_t j = c.index[m];
-    const double w = K::w(q), dw = K::dw_dq(q), x_j = p.weight[j], m_j = p.mass[j];
-    s.y += x_j * w;
-    s.ytilde += c.xtilde[m] * w;
-    s.rho += m_j * w;
-    s.dy += x_j * (3.0 * w + q * dw);
-    s.dytilde_q += c.xtilde[m] * q * dw;
-    if (r == 0.0) continue;
-    const std::array<double, 3> dv{p.vel_pred[0][j] - vx, p.vel_pred[1][j] - vy,
-                                   p.vel_pred[2][j] - vz};
-    add_velocity_terms<Shock>(p, i, j, {c.dx[m], c.dy[m], c.dz[m]}, r, m_j * dw / r, dv, s);
+  const std::size_t n = c.size();
+  if (g.size() < n) g.resize(n);
+  const std::uint32_t* const index = c.list.index.data();
+  const double *const r = c.r.data(), *const xtilde = c.xtilde.data();
+  const double *const dx = c.list.dx.data(), *const dy = c.list.dy.data(),
+               *const dz = c.list.dz.data();
+  const double *const weight = p.weight.data(), *const mass = p.mass.data();
+  const double *const v0 = p.vel_pred[0].data(), *const v1 = p.vel_pred[1].data(),
+               *const v2 = p.vel_pred[2].data();
+  double* const g_out = g.data();
+  double y = 0.0, yt = 0.0, rho = 0.0, dyh = 0.0, dyt = 0.0, div = 0.0, c0 = 0.0, c1 = 0.0,
+         c2 = 0.0;
+#pragma omp simd reduction(+ : y, yt, rho, dyh, dyt, div, c0, c1, c2)
+  for (std::size_t m = 0; m < n; ++m) {
+    const double q = r[m] * h_inv;
+    const bool inside = q < 1.0;
+    const double qk = inside ? q : 0.0;
+    const double w_k = K::w(qk), dw_k = K::dw_dq(qk);
+    const double w = inside ? w_k : 0.0, dw = inside ? dw_k : 0.0;
+    const std::uint32_t j = index[m];
+    const double x_j = weight[j], m_j = mass[j], xt_j = xtilde[m];
+    y += x_j * w, yt += xt_j * w, rho += m_j * w;
+    dyh += x_j * (3.0 * w + qk * dw), dyt += xt_j * qk * dw;
+    const bool apart = r[m] > 0.0;
+    const double gm = m_j * dw / (apart ? r[m] : 1.0);
+    const double gj = apart ? gm : 0.0;
+    g_out[m] = gj;
+    const double ux = v0[j] - vx, uy = v1[j] - vy, uz = v2[j] - vz;
+    div += gj * (ux * dx[m] + uy * dy[m] + uz * dz[m]);
+    c0 += gj * (uz * dy[m] - uy * dz[m]);
+    c1 += gj * (ux * dz[m] - uz * dx[m]);
+    c2 += gj * (uy * dx[m] - ux * dy[m]);
   }
+  DensitySums s;
+  s.y = y, s.ytilde = yt, s.rho = rho, s.dy = dyh, s.dytilde_q = dyt;
+  s.div = div, s.curl = {c0, c1, c2};
+  if constexpr (Shock) add_shock_terms(p, i, c, h_inv, std::span<const double>(g.data(), n), s.shock);
   const double h_inv3 = h_inv * h_inv * h_inv;
   s.y *= h_inv3, s.ytilde *= h_inv3, s.rho *= h_inv3;
   finish_velocity_terms<Shock>(h_inv3 * h_inv, s);
@@ -232,7 +254,8 @@ inline double first_reach(const Particles& p, std::uint32_t i) {
 template <class Form, class K, bool Shock>
 double chunk_density(Particles& p, const Octree& tree, const HydroConfig& cfg,
                      std::span<const std::uint32_t> chunk, const NeighbourBlock& block,
-                     NeighbourCandidates& c, std::optional<HFailure>& failure) {
+                     NeighbourCandidates& c, std::vector<double>& g,
+                     std::optional<HFailure>& failure) {
   double reach = 0.0;
   SmoothingLengthSearch s{.h = 0.0};
   for (const std::uint32_t i : chunk) {
@@ -243,7 +266,7 @@ double chunk_density(Particles& p, const Octree& tree, const HydroConfig& cfg,
       if (!failure || p.id[i] < p.id[failure->index]) failure = HFailure{i, s};
       continue;
     }
-    const DensitySums sums = kernel_sums<Form, K, Shock>(p, i, c, s.h);
+    const DensitySums sums = kernel_sums<Form, K, Shock>(p, i, c, s.h, g);
     store_density<Form>(p, i, sums, s, cfg);
     if constexpr (Shock) raise_alpha(p, i, sums, cfg);
   }
@@ -265,9 +288,10 @@ double run_density_loop(Particles& p, const Octree& tree, const HydroConfig& cfg
   {
     LeafScratch scratch;
     NeighbourCandidates c;
+    std::vector<double> gradient_weights;
     const auto reach_of = [&p](std::uint32_t i) { return first_reach(p, i); };
     const auto body = [&](std::span<const std::uint32_t> chunk, const NeighbourBlock& block) {
-      reach = std::max(reach, chunk_density<Form, K, Shock>(p, tree, cfg, chunk, block, c, failure));
+      reach = std::max(reach, chunk_density<Form, K, Shock>(p, tree, cfg, chunk, block, c, gradient_weights, failure));
     };
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t g = 0; g < n; ++g)

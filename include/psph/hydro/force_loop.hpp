@@ -72,11 +72,16 @@ ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& c
       .u = p.pressure[i] * x / ((cfg.gamma - 1.0) * p.mass[i] * p.y[i])};  // dV = x / y
 }
 
-// Adds the pair (a = i, b = j) to the sums of i; dx = r_i - r_j, r2 = |dx|^2 > 0. alpha_u: the
-// conduction coefficient (read only with Conduct).
+// What the pair (a = i, b = j) adds to the sums of i: -total dx to the force, to du/dt and the
+// signal velocity; dx = r_i - r_j, r2 = |dx|^2 > 0. alpha_u: the conduction coefficient (read
+// only with Conduct). Branch-free, so that a loop over the neighbours vectorises.
+struct PairTerms {
+  double total, du_adiabatic, du_dissipative, v_sig, heat;
+};
+
 template <class Form, class K, bool Conduct>
-inline void add_pair(const ForceInput& a, const ForceInput& b, double dx, double dy, double dz,
-                     double r2, double alpha_u, ForceSums& s) {
+inline PairTerms pair_terms(const ForceInput& a, const ForceInput& b, double dx, double dy,
+                            double dz, double r2, double alpha_u) {
   const double r = std::sqrt(r2), r_inv = 1.0 / r;
   const double dw_a = kernel_dw_dr<K>(r, a.h_inv) * r_inv;
   const double dw_b = kernel_dw_dr<K>(r, b.h_inv) * r_inv;
@@ -93,31 +98,45 @@ inline void add_pair(const ForceInput& a, const ForceInput& b, double dx, double
   } else {
     pressure_term = morris96_pair(a.mass, b.mass, a.pressure, b.pressure, a.rho, b.rho, dw_a, dw_b);
   }
-  const double total = pressure_term + visc;
-  s.fx -= total * dx, s.fy -= total * dy, s.fz -= total * dz;
-  s.du_adiabatic += half_a * vdx;
-  s.du_dissipative += 0.5 * visc * vdx;
+  PairTerms t{pressure_term + visc, half_a * vdx, 0.5 * visc * vdx, v_sig, 0.0};
   if constexpr (Conduct)
-    s.du_dissipative += conduction_pair(a.mass, b.mass, alpha_u, a.pressure, b.pressure, a.rho,
+    t.du_dissipative += conduction_pair(a.mass, b.mass, alpha_u, a.pressure, b.pressure, a.rho,
                                         b.rho, a.u, b.u, dw_a, dw_b, r);
-  s.vsig_max = std::max(s.vsig_max, v_sig);
-  if constexpr (Form::volume::heating_needs_neighbour_sum)
-    s.heat_sum += b.g * kernel_w<K>(r, b.h_inv);
+  if constexpr (Form::volume::heating_needs_neighbour_sum) t.heat = b.g * kernel_w<K>(r, b.h_inv);
+  return t;
 }
 
-// The sums of particle i over the block of its leaf (complete for h_i <= block.reach).
+// The sums of particle i over its neighbours in the block of its leaf chunk (complete for h_i <=
+// block.reach): one selection (`list`, scratch), then one vectorised pass over the pairs; the
+// pair with itself (r = 0) is a masked lane.
 template <class Form, class K, bool Conduct>
 ForceSums particle_sums(const Particles& p, const Octree& tree, const NeighbourBlock& block,
-                        std::span<const ForceInput> in, std::uint32_t i, double alpha_u) {
-  ForceSums s;
-  s.vsig_max = in[i].c;  // a particle without neighbours still has a sound-crossing time
-  s.heat_sum = in[i].g * kernel_w<K>(0.0, in[i].h_inv);  // the self term of the heating sum
-  scan_block_symmetric(tree.box(), block, {p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                       [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                         if (r2 > 0.0)
-                           add_pair<Form, K, Conduct>(in[i], in[j], dx, dy, dz, r2, alpha_u, s);
-                       });
-  return s;
+                        std::span<const ForceInput> in, std::uint32_t i, double alpha_u,
+                        NeighbourList& list) {
+  select_symmetric(tree.box(), block, {p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i], list);
+  const ForceInput& a = in[i];
+  const ForceInput* const b = in.data();
+  const std::uint32_t* const index = list.index.data();
+  const double *const dx = list.dx.data(), *const dy = list.dy.data(), *const dz = list.dz.data();
+  const double* const r2 = list.r2.data();
+  const std::size_t n = list.size();
+  double fx = 0.0, fy = 0.0, fz = 0.0, du_ad = 0.0, du_diss = 0.0;
+  double heat = a.g * kernel_w<K>(0.0, a.h_inv);  // the self term of the heating sum
+  double vsig = a.c;  // a particle without neighbours still has a sound-crossing time
+#pragma omp simd reduction(+ : fx, fy, fz, du_ad, du_diss, heat) reduction(max : vsig)
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool apart = r2[k] > 0.0;
+    const PairTerms t =
+        pair_terms<Form, K, Conduct>(a, b[index[k]], dx[k], dy[k], dz[k], apart ? r2[k] : 1.0, alpha_u);
+    const double total = apart ? t.total : 0.0;
+    fx -= total * dx[k], fy -= total * dy[k], fz -= total * dz[k];
+    du_ad += apart ? t.du_adiabatic : 0.0;
+    du_diss += apart ? t.du_dissipative : 0.0;
+    heat += apart ? t.heat : 0.0;
+    vsig = std::max(vsig, apart ? t.v_sig : 0.0);
+  }
+  return ForceSums{.fx = fx, .fy = fy, .fz = fz, .du_adiabatic = du_ad, .du_dissipative = du_diss,
+                   .vsig_max = vsig, .heat_sum = heat};
 }
 
 template <class Form>
@@ -148,6 +167,7 @@ void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
 #pragma omp parallel if (std::ssize(active) >= min_parallel_neighbour_loop)
   {
     LeafScratch scratch;
+    NeighbourList list;
     const auto reach_of = [&p](std::uint32_t i) { return p.h[i]; };
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t g = 0; g < n; ++g)
@@ -156,7 +176,7 @@ void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
           [&](auto chunk, const NeighbourBlock& block) {
             for (const std::uint32_t i : chunk)
               store_forces<Form>(
-                  p, i, particle_sums<Form, K, Conduct>(p, tree, block, inputs, i, alpha_u),
+                  p, i, particle_sums<Form, K, Conduct>(p, tree, block, inputs, i, alpha_u, list),
                   cfg.gamma);
           });
   }

@@ -11,25 +11,32 @@
 #include <vector>
 
 #include "psph/core/constants.hpp"
+#include "psph/tree/neighbour_block.hpp"
 
 namespace psph {
 
 // Neighbour candidates of one particle: every j with r_ij < radius (complete for h <= radius), as
 // contiguous arrays (structure of arrays) so that the sums over them vectorise: index j,
-// separation r_i - r_j, distance, smoothing-length weight xtilde_j.
+// separation r_i - r_j and its square (NeighbourList), distance, smoothing-length weight xtilde_j.
 struct NeighbourCandidates {
   double radius = 0.0;
-  std::vector<std::uint32_t> index;
-  std::vector<double> dx, dy, dz, r, xtilde;
+  NeighbourList list;
+  std::vector<double> r, xtilde;
 
-  std::size_t size() const { return index.size(); }
-  void clear(double new_radius) {
-    radius = new_radius;
-    index.clear(), dx.clear(), dy.clear(), dz.clear(), r.clear(), xtilde.clear();
-  }
-  void push(std::uint32_t j, double dx_j, double dy_j, double dz_j, double r2, double xtilde_j) {
-    index.push_back(j), dx.push_back(dx_j), dy.push_back(dy_j), dz.push_back(dz_j);
-    r.push_back(std::sqrt(r2)), xtilde.push_back(xtilde_j);
+  std::size_t size() const { return list.size(); }
+  // The distances and weights of the list's entries, once it is complete; xtilde_of(j) = xtilde_j.
+  template <class Xtilde>
+  void finish(Xtilde xtilde_of) {
+    const std::size_t n = list.size();
+    if (r.size() < n) r.resize(n), xtilde.resize(n);
+    const std::uint32_t* const index = list.index.data();
+    const double* const r2 = list.r2.data();
+    double *const out_r = r.data(), *const out_xtilde = xtilde.data();
+#pragma omp simd
+    for (std::size_t m = 0; m < n; ++m) {
+      out_r[m] = std::sqrt(r2[m]);
+      out_xtilde[m] = xtilde_of(index[m]);
+    }
   }
 };
 
@@ -53,9 +60,9 @@ NeighbourNumber neighbour_number(const NeighbourCandidates& c, double h, double 
     const double q = r[m] * h_inv;
     const bool inside = q < 1.0;
     const double qk = inside ? q : 0.0;
-    const double w = K::w(qk), dw = K::dw_dq(qk);
-    s += inside ? xtilde[m] * w : 0.0;
-    sq += inside ? xtilde[m] * qk * dw : 0.0;
+    const double w = inside ? K::w(qk) : 0.0, dw = inside ? K::dw_dq(qk) : 0.0;
+    s += xtilde[m] * w;  // the loads outside the masks (a masked load would not vectorise)
+    sq += xtilde[m] * qk * dw;
   }
   return {4.0 * constants::pi / 3.0 * s / xtilde_i, s > 0.0 ? -sq / s : 0.0};
 }

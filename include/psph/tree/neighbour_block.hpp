@@ -2,6 +2,8 @@
 // The neighbour candidates of a whole leaf, gathered by one tree walk (Octree::gather_near) and
 // scanned by each of the leaf's particles: positions, h and particle index in contiguous arrays
 // (structure of arrays, tree order), so a particle's scan is a plain loop the compiler vectorises.
+// Selections are branch-free: every entry is written, the count advances by the test's outcome,
+// so that a hit rate of 1/3 or 1/6 costs no mispredicted branches.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,19 +17,68 @@ namespace psph {
 struct NeighbourBlock {
   double reach = 0.0;  // complete for every point of the leaf's box and search radius <= reach
   bool wrap = false;   // separations need the minimum image (the reach crosses a periodic face)
+  // Entries [0, size()) are the candidates; the arrays may be longer (kept capacity).
   std::vector<std::uint32_t> index;  // particle index (as the query callbacks report it)
   std::vector<double> x, y, z, h;
-  mutable std::vector<double> r2;  // scratch of the scans (a block is private to one thread)
+  mutable std::vector<double> r2;           // scratch of the scans (a block is private to one
+  mutable std::vector<std::uint32_t> hits;  // thread): squared distances, selected entries
 
-  std::size_t size() const { return index.size(); }
+  std::size_t size() const { return count_; }
   void clear(double new_reach, bool new_wrap) {
     reach = new_reach;
     wrap = new_wrap;
-    index.clear(), x.clear(), y.clear(), z.clear(), h.clear();
+    count_ = 0;
+  }
+  // Room for `extra` more appends.
+  void make_room(std::size_t extra) {
+    const std::size_t need = count_ + extra;
+    if (index.size() >= need) return;
+    const std::size_t n = std::max(need, 2 * index.size());
+    index.resize(n), x.resize(n), y.resize(n), z.resize(n), h.resize(n);
+  }
+  // Writes j at the end and keeps it iff keep (no branch); needs room for one more entry.
+  void append_if(bool keep, std::uint32_t j, double xj, double yj, double zj, double hj) {
+    index[count_] = j, x[count_] = xj, y[count_] = yj, z[count_] = zj, h[count_] = hj;
+    count_ += keep ? 1 : 0;
   }
   void push(std::uint32_t j, double xj, double yj, double zj, double hj) {
-    index.push_back(j), x.push_back(xj), y.push_back(yj), z.push_back(zj), h.push_back(hj);
+    make_room(1);
+    append_if(true, j, xj, yj, zj, hj);
   }
+
+ private:
+  std::size_t count_ = 0;
+};
+
+// The neighbours of one particle selected from a block: particle index, separation x_i - x_j
+// and its square (structure of arrays, block order). Entries [0, size()); longer arrays are kept
+// capacity.
+struct NeighbourList {
+  std::vector<std::uint32_t> index;
+  std::vector<double> dx, dy, dz, r2;
+
+  std::size_t size() const { return count_; }
+  void clear() { count_ = 0; }
+  void resize(std::size_t n) {  // keeps the first entries; new ones are to be written
+    if (index.size() < n) {
+      const std::size_t cap = std::max(n, 2 * index.size());
+      index.resize(cap), dx.resize(cap), dy.resize(cap), dz.resize(cap), r2.resize(cap);
+    }
+    count_ = n;
+  }
+  void push(std::uint32_t j, double dx_j, double dy_j, double dz_j, double r2_j) {
+    const std::size_t k = count_;
+    resize(k + 1);
+    index[k] = j, dx[k] = dx_j, dy[k] = dy_j, dz[k] = dz_j, r2[k] = r2_j;
+  }
+  // f(j, dx, dy, dz, r2) for every entry, in order (the callback form of the tree queries).
+  template <class F>
+  void for_each(F& f) const {
+    for (std::size_t k = 0; k < count_; ++k) f(index[k], dx[k], dy[k], dz[k], r2[k]);
+  }
+
+ private:
+  std::size_t count_ = 0;
 };
 
 namespace block_detail {
@@ -38,43 +89,61 @@ inline double wrap(double d, double L, double half) {
   return d > half ? d - L : (d < -half ? d + L : d);
 }
 
-// Calls f(j, dx, dy, dz, r2) for every m of the block with r2 < limit2(m), dx = x - x_m (minimum
-// image with Wrap), in block order: the numbers and the order of the tree walk. The squared
-// distances are computed in one vectorised pass into r2 (scratch), the few hits then reported.
-template <bool Wrap, class Limit2, class F>
-void scan(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x, Limit2 limit2,
-          std::vector<double>& r2, F& f) {
-  const double Lx = box.size[0], Ly = box.size[1], Lz = box.size[2];
-  const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
-  const auto sep = [&](std::size_t m) {
-    if constexpr (Wrap)
-      return std::array<double, 3>{wrap(x[0] - b.x[m], Lx, hx), wrap(x[1] - b.y[m], Ly, hy),
-                                   wrap(x[2] - b.z[m], Lz, hz)};
-    else
-      return std::array<double, 3>{x[0] - b.x[m], x[1] - b.y[m], x[2] - b.z[m]};
-  };
+// Separation of block entries from x along one axis (minimum image with Wrap).
+template <bool Wrap>
+struct Separation {
+  std::array<double, 3> x, L, half;
+  double along(double xm, int a) const {
+    const double d = x[a] - xm;
+    if constexpr (Wrap) return wrap(d, L[a], half[a]);
+    return d;
+  }
+};
+
+// Fills `out`, in block order, with every entry m with keep(m, r2_m), r2_m = |x - x_m|^2. The
+// distances are one vectorised pass (scratch b.r2), the selection a branch-free one, the copy of
+// the hits another vectorised pass.
+template <bool Wrap, class Keep>
+void select(const NeighbourBlock& b, const Separation<Wrap>& s, Keep keep, NeighbourList& out) {
   const std::size_t n = b.size();
-  r2.resize(n);
-  double* const out = r2.data();
+  if (b.r2.size() < n) b.r2.resize(n), b.hits.resize(n);
+  double* const d2 = b.r2.data();
+  const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
 #pragma omp simd
   for (std::size_t m = 0; m < n; ++m) {
-    const std::array<double, 3> d = sep(m);
-    out[m] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const double dx = s.along(bx[m], 0), dy = s.along(by[m], 1), dz = s.along(bz[m], 2);
+    d2[m] = dx * dx + dy * dy + dz * dz;
   }
+  std::uint32_t* const hits = b.hits.data();
+  std::size_t k = 0;
   for (std::size_t m = 0; m < n; ++m) {
-    if (!(out[m] < limit2(m))) continue;
-    const std::array<double, 3> d = sep(m);
-    f(b.index[m], d[0], d[1], d[2], out[m]);
+    hits[k] = static_cast<std::uint32_t>(m);
+    k += keep(m, d2[m]) ? 1 : 0;
+  }
+  out.resize(k);
+  const std::uint32_t* const bi = b.index.data();
+  std::uint32_t* const oi = out.index.data();
+  double *const ox = out.dx.data(), *const oy = out.dy.data(), *const oz = out.dz.data();
+  double* const o2 = out.r2.data();
+#pragma omp simd
+  for (std::size_t t = 0; t < k; ++t) {
+    const std::uint32_t m = hits[t];
+    oi[t] = bi[m];
+    ox[t] = s.along(bx[m], 0), oy[t] = s.along(by[m], 1), oz[t] = s.along(bz[m], 2);
+    o2[t] = d2[m];
   }
 }
 
-template <class Limit2, class F>
-void scan(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x, Limit2 limit2,
-          F& f) {
+// select() with the minimum image where the block needs it.
+template <class Keep>
+void select(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x, Keep keep,
+            NeighbourList& out) {
+  std::array<double, 3> half{};
+  for (int a = 0; a < 3; ++a) half[a] = 0.5 * box.size[a];
   if (b.wrap && box.periodic)
-    scan<true>(box, b, x, limit2, b.r2, f);
+    select(b, Separation<true>{x, box.size, half}, keep, out);
   else
-    scan<false>(box, b, x, limit2, b.r2, f);
+    select(b, Separation<false>{x, box.size, half}, keep, out);
 }
 
 }  // namespace block_detail
@@ -83,7 +152,7 @@ void scan(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& 
 // (Symmetric: within max(reach, h_m)). For [lo, hi] inside the box of b's leaf and reach <=
 // b.reach, `out` keeps b's guarantee for the points of [lo, hi]. The margin (about 500 ulp of the
 // coordinates) absorbs the roundoff of the box centre and of the distances. The distances are
-// one vectorised pass (scratch b.r2), as in scan().
+// one vectorised pass (scratch b.r2), the copy a branch-free one.
 template <bool Symmetric>
 void narrow_block(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& lo,
                   const std::array<double, 3>& hi, double reach, NeighbourBlock& out) {
@@ -97,43 +166,63 @@ void narrow_block(const Box& box, const NeighbourBlock& b, const std::array<doub
   }
   const double margin = 1e-13 * scale;
   const std::size_t n = b.size();
-  b.r2.resize(n);
+  if (b.r2.size() < n) b.r2.resize(n), b.hits.resize(n);
   double* const d2 = b.r2.data();
+  const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
 #pragma omp simd
   for (std::size_t m = 0; m < n; ++m) {
-    const double x[3] = {b.x[m], b.y[m], b.z[m]};
+    const double x[3] = {bx[m], by[m], bz[m]};
     double sum = 0.0;
     for (int a = 0; a < 3; ++a) {
       const double d = std::abs(block_detail::wrap(x[a] - c[a], L[a], wrap_at[a])) - half[a] - margin;
-      sum += d > 0.0 ? d * d : 0.0;
+      const double dd = std::max(d, 0.0);
+      sum += dd * dd;
     }
     d2[m] = sum;
   }
   out.clear(reach, b.wrap);
+  out.make_room(n);
+  const double reach2 = reach * reach;
   for (std::size_t m = 0; m < n; ++m) {
-    const double lim = Symmetric ? std::max(reach, b.h[m]) : reach;
-    if (d2[m] < lim * lim) out.push(b.index[m], b.x[m], b.y[m], b.z[m], b.h[m]);
+    const double lim2 = Symmetric ? std::max(reach2, b.h[m] * b.h[m]) : reach2;
+    out.append_if(d2[m] < lim2, b.index[m], b.x[m], b.y[m], b.z[m], b.h[m]);
   }
+}
+
+// The entries of Octree::for_each_within(x, radius) for x in the block's leaf and radius <=
+// b.reach: the same particles, separations and order.
+inline void select_within(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x,
+                          double radius, NeighbourList& out) {
+  const double limit2 = radius * radius;
+  block_detail::select(box, b, x, [limit2](std::size_t, double r2) { return r2 < limit2; }, out);
+}
+
+// The entries of Octree::for_each_symmetric(x, h_i) for x in the block's leaf and h_i <= b.reach.
+inline void select_symmetric(const Box& box, const NeighbourBlock& b,
+                             const std::array<double, 3>& x, double h_i, NeighbourList& out) {
+  const double h2 = h_i * h_i;
+  const double* const h = b.h.data();
+  block_detail::select(box, b, x,
+                       [h, h2](std::size_t m, double r2) { return r2 < std::max(h2, h[m] * h[m]); },
+                       out);
 }
 
 // Octree::for_each_within(x, radius, f) for x in the block's leaf and radius <= b.reach.
 template <class F>
 void scan_block(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x,
                 double radius, F&& f) {
-  const double limit2 = radius * radius;
-  block_detail::scan(box, b, x, [limit2](std::size_t) { return limit2; }, f);
+  NeighbourList list;
+  select_within(box, b, x, radius, list);
+  list.for_each(f);
 }
 
 // Octree::for_each_symmetric(x, h_i, f) for x in the block's leaf and h_i <= b.reach.
 template <class F>
 void scan_block_symmetric(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x,
                           double h_i, F&& f) {
-  block_detail::scan(box, b, x,
-                     [&b, h_i](std::size_t m) {
-                       const double hm = std::max(h_i, b.h[m]);
-                       return hm * hm;
-                     },
-                     f);
+  NeighbourList list;
+  select_symmetric(box, b, x, h_i, list);
+  list.for_each(f);
 }
 
 }  // namespace psph

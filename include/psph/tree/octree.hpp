@@ -133,7 +133,8 @@ inline double Octree::box_distance2(const OctreeNode& node, const std::array<dou
   for (int a = 0; a < 3; ++a) {
     const double d =
         std::abs(separation<Wrap>(x[a] - node.box_centre[a], a)) - node.box_half[a] - margin;
-    if (d > 0.0) d2 += d * d;
+    const double e = std::max(d, 0.0);  // (no branch: the leaf loops vectorise)
+    d2 += e * e;
   }
   return d2;
 }
@@ -146,7 +147,8 @@ inline double Octree::box_distance2(const OctreeNode& node, const std::array<dou
   for (int a = 0; a < 3; ++a) {
     const double d = std::abs(separation<Wrap>(centre[a] - node.box_centre[a], a)) -
                      node.box_half[a] - half[a] - margin;
-    if (d > 0.0) d2 += d * d;
+    const double e = std::max(d, 0.0);  // (no branch: the leaf loops vectorise)
+    d2 += e * e;
   }
   return d2;
 }
