@@ -33,9 +33,10 @@ struct LeafScratch {
   NeighbourBlock leaf, chunk;
 };
 
-// A chunk of this many members of a leaf scans candidates narrowed to its own box: about a third
-// of the leaf's for a leaf of 64 and 48 neighbours. Not tuned yet (docs/performance.md).
-inline constexpr std::size_t leaf_chunk_size = 8;
+// A chunk of this many members of a leaf scans candidates narrowed to its own box: about half of
+// the leaf's for a leaf of 64 and 48 neighbours. Measured (bench_hydro, docs/performance.md):
+// 16 as fast as 8 or up to 5% faster, 4 and 32 slower.
+inline constexpr std::size_t leaf_chunk_size = 16;
 
 // Gathers the candidates of the leaf of group `members` once (out to the largest reach_of(i),
 // Symmetric as in Octree::gather_near), then calls body(chunk, block) for consecutive chunks of
