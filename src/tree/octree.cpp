@@ -201,7 +201,11 @@ double Octree::subtree_h_max(std::uint32_t index) const {
 }
 
 // Walks with minimum images only if the target box widened by the largest reach of the search
-// crosses a periodic face (as search() does for a ball).
+// crosses a periodic face (as search() does for a ball). Such a block then stores each candidate
+// at its image nearest the target box centre c, so that its separations need no minimum image,
+// whenever the widened box fits in half a side (half + outer < L/2 per axis): a candidate within
+// `outer` of a point x of the box has its minimum image from x within half + outer < L/2 of c,
+// and only one image of a particle lies that close to c.
 template <bool Symmetric>
 void Octree::gather_near(std::uint32_t node, double reach, NeighbourBlock& out) const {
   reach = std::max(reach, 0.0);
@@ -209,25 +213,32 @@ void Octree::gather_near(std::uint32_t node, double reach, NeighbourBlock& out) 
   const OctreeNode& target = nodes_[node];
   const double margin = 2e-14 * coordinate_scale_;  // as search(): |x| <= coordinate_scale_
   const double outer = Symmetric ? std::max(reach, nodes_[0].h_max) : reach;
-  bool crosses = false;
+  bool crosses = false, images_fit = true;
   for (int a = 0; a < 3; ++a) {
     const double extent = target.box_half[a] + outer + margin;
     crosses |= target.box_centre[a] - extent < 0.0 || target.box_centre[a] + extent > box_.size[a];
+    images_fit &= extent + margin < 0.5 * box_.size[a];
   }
-  out.clear(reach, box_.periodic && crosses);
-  if (out.wrap)
-    gather_walk<true, Symmetric>(target, reach, margin, out);
+  const bool wrap = box_.periodic && crosses;
+  out.clear(reach, wrap && !images_fit);
+  if (wrap)
+    gather_walk<true, Symmetric>(target, reach, margin, images_fit, out);
   else
-    gather_walk<false, Symmetric>(target, reach, margin, out);
+    gather_walk<false, Symmetric>(target, reach, margin, false, out);
 }
 
 // The stackless walk of walk() with the target box for the query point: a node is opened unless
-// its box lies at or beyond the limit from the target box, a particle kept if it lies within it.
+// its box lies at or beyond the limit from the target box, a particle kept if it lies within it;
+// with `images` at its image nearest the target box centre.
 template <bool Wrap, bool Symmetric>
-void Octree::gather_walk(const OctreeNode& target, double reach, double margin,
+void Octree::gather_walk(const OctreeNode& target, double reach, double margin, bool images,
                          NeighbourBlock& out) const {
   const auto limit = [reach](double h) { return Symmetric ? std::max(reach, h) : reach; };
   const std::array<double, 3> zero{0.0, 0.0, 0.0};
+  const auto image = [&](double x, int a) {
+    const double d = x - target.box_centre[a], L = box_.size[a];
+    return !images ? x : (d > 0.5 * L ? x - L : (d < -0.5 * L ? x + L : x));
+  };
   traverse(
       [&](const OctreeNode& node) {
         const double node_limit = limit(node.h_max);
@@ -240,7 +251,8 @@ void Octree::gather_walk(const OctreeNode& target, double reach, double margin,
           const OctreeNode point{{pos_[0][k], pos_[1][k], pos_[2][k]}, zero, 0.0, 0, 0, 0, true};
           const double lim = limit(h_[k]);
           const double d2 = box_distance2<Wrap>(point, target.box_centre, target.box_half, margin);
-          out.append_if(d2 < lim * lim, order_[k], pos_[0][k], pos_[1][k], pos_[2][k], h_[k]);
+          out.append_if(d2 < lim * lim, order_[k], image(pos_[0][k], 0), image(pos_[1][k], 1),
+                        image(pos_[2][k], 2), h_[k]);
         }
       });
 }

@@ -33,8 +33,7 @@ struct LeafScratch {
   NeighbourBlock leaf, chunk;
 };
 
-// A chunk of this many members of a leaf scans candidates narrowed to its own box: about half of
-// the leaf's for a leaf of 64 and 48 neighbours. Measured (bench_hydro, docs/performance.md):
+// A chunk of this many members of a leaf scans candidates narrowed to its own box. Measured (bench_hydro, docs/performance.md):
 // 16 as fast as 8 or up to 5% faster, 4 and 32 slower.
 inline constexpr std::size_t leaf_chunk_size = 16;
 

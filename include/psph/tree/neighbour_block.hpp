@@ -16,7 +16,8 @@ namespace psph {
 
 struct NeighbourBlock {
   double reach = 0.0;  // complete for every point of the leaf's box and search radius <= reach
-  bool wrap = false;   // separations need the minimum image (the reach crosses a periodic face)
+  bool wrap = false;  // separations need the minimum image (else entries are stored at their
+                     // image nearest the leaf, Octree::gather_near)
   // Entries [0, size()) are the candidates; the arrays may be longer (kept capacity).
   std::vector<std::uint32_t> index;  // particle index (as the query callbacks report it)
   std::vector<double> x, y, z, h;

@@ -94,7 +94,7 @@ class Octree {
   double box_distance2(const OctreeNode& node, const std::array<double, 3>& centre,
                        const std::array<double, 3>& half, double margin) const;
   template <bool Wrap, bool Symmetric>
-  void gather_walk(const OctreeNode& target, double reach, double margin,
+  void gather_walk(const OctreeNode& target, double reach, double margin, bool images,
                    NeighbourBlock& out) const;
   template <class Prune, class Leaf>
   void traverse(Prune prune, Leaf leaf) const;
