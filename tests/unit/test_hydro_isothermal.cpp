@@ -221,7 +221,9 @@ TEST_P(IsothermalEnergy, KineticPlusThermalPlusRemovedIsConservedToSecondOrder) 
   double removed = 0.0;
   for (const int steps : {48, 96, 192}) {
     IsothermalRun run(cfg);
-    if (steps == 48) EXPECT_LT(t_end / steps, run.courant_step());
+    if (steps == 48) {
+      EXPECT_LT(t_end / steps, run.courant_step());
+    }
     double w = 0.0;
     end.push_back(run.relative_error(steps, t_end, &w, &removed));
     worst.push_back(w);

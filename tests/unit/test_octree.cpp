@@ -154,6 +154,14 @@ auto collector(std::vector<Neighbour>& out) {
   };
 }
 
+// The entries of a block selection, as the tree queries report them.
+std::vector<Neighbour> listed(const NeighbourList& list) {
+  std::vector<Neighbour> out;
+  for (std::size_t k = 0; k < list.size(); ++k)
+    out.push_back({list.index[k], list.dx[k], list.dy[k], list.dz[k], list.r2[k]});
+  return out;
+}
+
 std::vector<Neighbour> sorted(std::vector<Neighbour> v) {
   std::sort(v.begin(), v.end(), [](const Neighbour& a, const Neighbour& b) { return a.j < b.j; });
   return v;
@@ -245,14 +253,15 @@ TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbour) {
   const LeafGroups groups = group_by_leaf(tree, all);
   ASSERT_EQ(groups.members.size(), s.size());
   LeafScratch scratch;
+  NeighbourList list;
   const auto h_of = [&s](std::uint32_t i) { return s.h[i]; };
   std::size_t total = 0;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     for_each_leaf_chunk<false>(tree, s.pos, groups.leaf[g], groups.of(g), h_of, scratch,
                                [&](std::span<const std::uint32_t> chunk, const NeighbourBlock& b) {
                                  for (const std::uint32_t i : chunk) {
-                                   std::vector<Neighbour> out;
-                                   scan_block(s.box, b, s.x(i), s.h[i], collector(out));
+                                   select_within(s.box, b, s.x(i), s.h[i], list);
+                                   const std::vector<Neighbour> out = listed(list);
                                    expect_same(sorted(out), brute_within(s, s.x(i), s.h[i]),
                                                "within, particle " + std::to_string(i));
                                    total += out.size();
@@ -261,9 +270,8 @@ TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbour) {
     for_each_leaf_chunk<true>(tree, s.pos, groups.leaf[g], groups.of(g), h_of, scratch,
                               [&](std::span<const std::uint32_t> chunk, const NeighbourBlock& b) {
                                 for (const std::uint32_t i : chunk) {
-                                  std::vector<Neighbour> out;
-                                  scan_block_symmetric(s.box, b, s.x(i), s.h[i], collector(out));
-                                  expect_same(sorted(out), brute_symmetric(s, s.x(i), s.h[i]),
+                                  select_symmetric(s.box, b, s.x(i), s.h[i], list);
+                                  expect_same(sorted(listed(list)), brute_symmetric(s, s.x(i), s.h[i]),
                                               "symmetric, particle " + std::to_string(i));
                                 }
                               });

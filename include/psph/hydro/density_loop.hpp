@@ -175,7 +175,8 @@ DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCand
   DensitySums s;
   s.y = y, s.ytilde = yt, s.rho = rho, s.dy = dyh, s.dytilde_q = dyt;
   s.div = div, s.curl = {c0, c1, c2};
-  if constexpr (Shock) add_shock_terms(p, i, c, h_inv, std::span<const double>(g.data(), n), s.shock);
+  if constexpr (Shock) add_shock_terms(p, i, c, h_inv, std::span<const double>(g.data(), n),
+                                       s.shock);
   const double h_inv3 = h_inv * h_inv * h_inv;
   s.y *= h_inv3, s.ytilde *= h_inv3, s.rho *= h_inv3;
   finish_velocity_terms<Shock>(h_inv3 * h_inv, s);
@@ -291,7 +292,8 @@ double run_density_loop(Particles& p, const Octree& tree, const HydroConfig& cfg
     std::vector<double> gradient_weights;
     const auto reach_of = [&p](std::uint32_t i) { return first_reach(p, i); };
     const auto body = [&](std::span<const std::uint32_t> chunk, const NeighbourBlock& block) {
-      reach = std::max(reach, chunk_density<Form, K, Shock>(p, tree, cfg, chunk, block, c, gradient_weights, failure));
+      reach = std::max(reach, chunk_density<Form, K, Shock>(p, tree, cfg, chunk, block, c,
+                                                            gradient_weights, failure));
     };
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t g = 0; g < n; ++g)

@@ -129,8 +129,8 @@ ForceSums particle_sums(const Particles& p, const Octree& tree, const NeighbourB
 #pragma omp simd reduction(+ : fx, fy, fz, du_ad, du_diss, heat) reduction(max : vsig)
   for (std::size_t k = 0; k < n; ++k) {
     const bool apart = r2[k] > 0.0;
-    const PairTerms t =
-        pair_terms<Form, K, Conduct>(a, b[index[k]], dx[k], dy[k], dz[k], apart ? r2[k] : 1.0, alpha_u);
+    const PairTerms t = pair_terms<Form, K, Conduct>(a, b[index[k]], dx[k], dy[k], dz[k],
+                                                     apart ? r2[k] : 1.0, alpha_u);
     const double total = apart ? t.total : 0.0;
     fx -= total * dx[k], fy -= total * dy[k], fz -= total * dz[k];
     du_ad += apart ? t.du_adiabatic : 0.0;
@@ -147,12 +147,15 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
   const double m_inv = 1.0 / p.mass[i];
   p.acc[0][i] = s.fx * m_inv, p.acc[1][i] = s.fy * m_inv, p.acc[2][i] = s.fz * m_inv;
   p.vsig_max[i] = s.vsig_max;
-  // Isothermal gas: A = c_s^2 stays, the heat bath takes the dissipative heating (gas_law.hpp),
-  // which the kicks log as the energy that leaves.
-  p.heat_removed[i] = gas.isothermal() ? s.du_dissipative * m_inv : 0.0;
   if (gas.isothermal()) {
+    // A = c_s^2 stays; the heat bath takes the dissipative heating (gas_law.hpp), which the kicks
+    // log as the energy that leaves.
+    p.heat_removed[i] = s.du_dissipative * m_inv;
     p.dthermal_dt[i] = 0.0;
-  } else if constexpr (Form::evolves == ThermalVariable::energy) {
+    return;
+  }
+  p.heat_removed[i] = 0.0;
+  if constexpr (Form::evolves == ThermalVariable::energy) {
     p.dthermal_dt[i] = (s.du_adiabatic + s.du_dissipative) * m_inv;  // docs/equations.md eq. (3)
   } else {
     // m_i du_i = (dE_th/dA_i) dA_i: viscous and conductive heating into A, conserving energy

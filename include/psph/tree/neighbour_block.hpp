@@ -72,12 +72,6 @@ struct NeighbourList {
     resize(k + 1);
     index[k] = j, dx[k] = dx_j, dy[k] = dy_j, dz[k] = dz_j, r2[k] = r2_j;
   }
-  // f(j, dx, dy, dz, r2) for every entry, in order (the callback form of the tree queries).
-  template <class F>
-  void for_each(F& f) const {
-    for (std::size_t k = 0; k < count_; ++k) f(index[k], dx[k], dy[k], dz[k], r2[k]);
-  }
-
  private:
   std::size_t count_ = 0;
 };
@@ -206,24 +200,6 @@ inline void select_symmetric(const Box& box, const NeighbourBlock& b,
   block_detail::select(box, b, x,
                        [h, h2](std::size_t m, double r2) { return r2 < std::max(h2, h[m] * h[m]); },
                        out);
-}
-
-// Octree::for_each_within(x, radius, f) for x in the block's leaf and radius <= b.reach.
-template <class F>
-void scan_block(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x,
-                double radius, F&& f) {
-  NeighbourList list;
-  select_within(box, b, x, radius, list);
-  list.for_each(f);
-}
-
-// Octree::for_each_symmetric(x, h_i, f) for x in the block's leaf and h_i <= b.reach.
-template <class F>
-void scan_block_symmetric(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& x,
-                          double h_i, F&& f) {
-  NeighbourList list;
-  select_symmetric(box, b, x, h_i, list);
-  list.for_each(f);
 }
 
 }  // namespace psph
