@@ -41,6 +41,12 @@ if(PSPH_SANITIZE)
   add_compile_options(-fsanitize=${psph_sanitizers} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${psph_sanitizers})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # The instrumentation keeps clang from vectorising the neighbour loops' `omp simd` loops,
+    # which it reports at every instantiation (259 warnings a build); the Release build is the
+    # one whose vectorisation counts.
+    add_compile_options(-Wno-pass-failed)
+  endif()
 endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
