@@ -14,7 +14,8 @@
 #include "psph/core/constants.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/hydro/hydro_solver.hpp"
-#include "psph/hydro/leapfrog.hpp"
+#include "psph/hydro/viscosity_alpha.hpp"
+#include "psph/timestep/kick_drift.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {

@@ -60,7 +60,6 @@ HydroConfig hydro_config_from_params(const params::ParamSet& params) {
   cfg.viscosity.balsara = params.flag("BalsaraSwitch");
   cfg.conduction.scheme = parse_conduction_scheme(params.text("ArtCondScheme"));
   cfg.conduction.alpha = params.real("ArtCondConst");
-  cfg.courant_fac = params.real("CourantFac");
   read_equation_of_state(params, cfg);
   return cfg;
 }

@@ -13,8 +13,8 @@
 #include "psph/app/state_check.hpp"
 #include "psph/core/error.hpp"
 #include "psph/hydro/energy_injection.hpp"
-#include "psph/hydro/leapfrog.hpp"
 #include "psph/hydro/thermal_state.hpp"
+#include "psph/hydro/viscosity_alpha.hpp"
 #include "psph/io/snapshot_writer.hpp"
 #include "psph/tree/smoothing_length_guess.hpp"
 

@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "psph/core/error.hpp"
-#include "psph/hydro/leapfrog.hpp"
 #include "psph/hydro/parallel_threshold.hpp"
+#include "psph/timestep/kick_drift.hpp"
 #include "psph/timestep/step_kicks.hpp"
 #include "psph/timestep/timestep_criteria.hpp"
 

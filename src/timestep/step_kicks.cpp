@@ -1,6 +1,7 @@
 #include "psph/timestep/step_kicks.hpp"
 
-#include "psph/hydro/leapfrog.hpp"
+#include "psph/hydro/viscosity_alpha.hpp"
+#include "psph/timestep/kick_drift.hpp"
 
 namespace psph {
 

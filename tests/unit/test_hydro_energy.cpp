@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "psph/hydro/conserved_totals.hpp"
+#include "global_kdk_step.hpp"
 #include "test_hydro_fixtures.hpp"
 
 namespace psph::test {
@@ -63,7 +64,7 @@ class Run {
     return conserved_totals(p_, cfg_).total;
   }
   double max_courant_step() const {
-    return courant_timestep(p_, all_, cfg_.courant_fac).dt;
+    return courant_timestep(p_, all_, TimestepConfig{}.courant_fac).dt;
   }
 
  private:

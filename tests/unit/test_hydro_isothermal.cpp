@@ -18,6 +18,7 @@
 #include "psph/hydro/conserved_totals.hpp"
 #include "psph/hydro/thermal_state.hpp"
 #include "psph/params/reader.hpp"
+#include "global_kdk_step.hpp"
 #include "test_hydro_fixtures.hpp"
 
 namespace psph::test {
@@ -178,7 +179,7 @@ class IsothermalRun {
     *removed_fraction = removed / e_kin0;
     return (e - e0) / e_kin0;
   }
-  double courant_step() const { return courant_timestep(p_, all_, cfg_.courant_fac).dt; }
+  double courant_step() const { return courant_timestep(p_, all_, TimestepConfig{}.courant_fac).dt; }
 
  private:
   double heat_rate() const {

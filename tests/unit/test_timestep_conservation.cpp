@@ -1,6 +1,6 @@
 // Conservation under hierarchical steps, on a small blast (12^3 cold particles, 1e3-fold u in the
 // central 8, ~5 bins between hot and cold). With one bin for all particles the stepper is the
-// global KDK of hydro/leapfrog.hpp (bitwise), and momentum is conserved to roundoff; with many
+// global KDK of global_kdk_step.hpp (bitwise), and momentum is conserved to roundoff; with many
 // bins pairs are kicked over different intervals and momentum and energy errors appear: they are
 // measured and printed (with and without the limiter).
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "global_kdk_step.hpp"
 #include "test_timestep_fixtures.hpp"
 
 namespace psph::test {

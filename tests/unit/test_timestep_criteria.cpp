@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+
+#include "psph/core/error.hpp"
 
 #include "psph/timestep/timestep_criteria.hpp"
 
@@ -40,6 +43,26 @@ TEST(TimestepCriteria, AccelerationCriterionUsesTheSofteningWithSelfGravity) {
 TEST(TimestepCriteria, CourantStepWhenSmaller) {
   const Particles p = one_particle(0.04, 100.0, 1.0);  // Courant 8e-5, acceleration ~ 0.02
   EXPECT_NEAR(particle_timestep(p, 0, config(0.01)), 2.0 * 0.1 * 0.04 / 100.0, 1e-18);
+}
+
+// A step below MinSizeTimestep names the particle and the criterion that set it.
+std::string min_step_error(const Particles& p) {
+  TimestepConfig c = config(0.0);
+  c.min_dt = 1.0;  // above both steps of the particles below
+  try {
+    particle_timestep(p, 0, c);
+  } catch (const RunError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(TimestepCriteria, StepBelowMinimumNamesItsCriterion) {
+  const std::string acceleration = min_step_error(one_particle(0.04, 1e-3, 100.0));
+  EXPECT_NE(acceleration.find("particle ID 1 "), std::string::npos) << acceleration;
+  EXPECT_NE(acceleration.find("acceleration step"), std::string::npos) << acceleration;
+  const std::string courant = min_step_error(one_particle(0.04, 100.0, 1.0));
+  EXPECT_NE(courant.find("Courant step"), std::string::npos) << courant;
 }
 
 }  // namespace

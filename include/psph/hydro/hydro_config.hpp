@@ -60,7 +60,6 @@ struct HydroConfig {
   double isothermal_sound_speed = 0.0;               // IsothermalSoundSpeed (isothermal gas)
   ViscosityConfig viscosity;
   ConductionConfig conduction;
-  double courant_fac = 0.075;  // CourantFac: dt = 2 courant_fac h / v_sig (h = support radius)
 
   // The equation of state of these settings (gas_law.hpp): gamma = 1 and A = c_s^2 for
   // isothermal gas.

@@ -2,7 +2,7 @@
 // The kicks of the hierarchical KDK leapfrog (Springel 2005, §5): the step [t_b, t_e] of a
 // particle is an opening half kick with its forces at t_b, drifts together with every other
 // particle, and a closing half kick with its forces at t_e, each of (t_e - t_b) / 2. With one bin
-// for all particles this is the global KDK of hydro/leapfrog.hpp.
+// for all particles this is the global KDK of kick_drift.hpp.
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -1,8 +1,7 @@
-#include "psph/hydro/leapfrog.hpp"
+#include "psph/timestep/kick_drift.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -60,28 +59,6 @@ void kick_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of
     throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt_of(bad));
 }
 
-// evolve_alpha() with the step of active[k] given by dt_of(k).
-template <class StepOf>
-void evolve_alpha_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of,
-                       const ViscosityConfig& visc) {
-  if (visc.scheme == ViscosityScheme::constant) return;
-  // Cullen & Dehnen (2010): decay only, the density loop raises alpha (viscosity_switch.hpp).
-  const bool source_term = visc.scheme == ViscosityScheme::morris_monaghan;
-  const auto n = static_cast<std::int64_t>(active.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = active[k];
-    // Morris & Monaghan (1997) for frozen S, tau: relaxation at rate k = 1/tau + S towards
-    // alpha_eq = (alpha_min / tau + S alpha_max) / k.
-    const double inv_tau = p.sound_speed[i] / (visc.decay_factor * p.h[i]);
-    const double source = source_term ? std::max(-p.div_v[i], 0.0) : 0.0;
-    const double rate = inv_tau + source;
-    if (!(rate > 0.0)) continue;
-    const double equilibrium = (visc.alpha_min * inv_tau + source * visc.alpha) / rate;
-    p.alpha[i] = equilibrium + (p.alpha[i] - equilibrium) * std::exp(-rate * dt_of(k));
-  }
-}
-
 }  // namespace
 
 void kick(Particles& p, std::span<const std::uint32_t> active, double dt, ThermalVariable evolved) {
@@ -121,44 +98,6 @@ void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,
     for (int a = 0; a < 3; ++a) p.vel_pred[a][i] = p.vel[a][i];
     p.thermal_pred[i] = thermal[i];
   }
-}
-
-void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, double dt,
-                  const ViscosityConfig& visc) {
-  evolve_alpha_each(p, active, [dt](std::int64_t) { return dt; }, visc);
-}
-
-void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
-                  const ViscosityConfig& visc) {
-  evolve_alpha_each(p, active, [dt](std::int64_t k) { return dt[k]; }, visc);
-}
-
-void initialize_alpha(Particles& p, const ViscosityConfig& visc) {
-  // alpha (constant), alpha_max (Morris & Monaghan: its source comes too late in strong shocks),
-  // alpha_min (Cullen & Dehnen: the shock indicator raises alpha before the shock arrives).
-  const double a = visc.scheme == ViscosityScheme::cullen_dehnen ? visc.alpha_min : visc.alpha;
-  std::fill(p.alpha.begin(), p.alpha.end(), a);
-}
-
-CourantStep courant_timestep(const Particles& p, std::span<const std::uint32_t> active,
-                             double courant_fac) {
-  CourantStep best{std::numeric_limits<double>::infinity(), 0};
-  for (const std::uint32_t i : active) {
-    if (!(p.vsig_max[i] > 0.0)) continue;
-    const double dt = courant_dt(courant_fac, p.h[i], p.vsig_max[i]);
-    if (dt < best.dt) best = {dt, i};
-  }
-  return best;
-}
-
-double limit_timestep(const CourantStep& step, double max_dt, double min_dt, const Particles& p) {
-  const double dt = std::min(step.dt, max_dt);
-  if (dt >= min_dt) return dt;
-  const std::uint32_t i = step.particle;
-  throw RunError(fmt::format(
-      "timestep {:.6g} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}) is below MinSizeTimestep "
-      "{:.6g} (h = {:.6g}, v_sig = {:.6g})",
-      dt, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], min_dt, p.h[i], p.vsig_max[i]));
 }
 
 }  // namespace psph
