@@ -45,7 +45,9 @@ void read_equation_of_state(const params::ParamSet& params, HydroConfig& cfg) {
 
 HydroConfig hydro_config_from_params(const params::ParamSet& params) {
   HydroConfig cfg;
-  cfg.formulation = parse_sph_formulation(params.text("SphFormulation"));
+  const FormulationChoice formulation = parse_sph_formulation(params.text("SphFormulation"));
+  cfg.formulation = formulation.formulation;
+  cfg.pressure_gradient = formulation.pressure_gradient;
   cfg.h_weight = parse_smoothing_length_weight(params.text("SmoothingLengthWeight"));
   cfg.grad_h_terms = params.flag("GradHTerms");
   cfg.kernel = parse_kernel_type(params.text("KernelType"));

@@ -13,6 +13,7 @@
 #include "psph/app/state_check.hpp"
 #include "psph/core/error.hpp"
 #include "psph/hydro/energy_injection.hpp"
+#include "psph/hydro/formulation.hpp"
 #include "psph/hydro/thermal_state.hpp"
 #include "psph/hydro/viscosity_alpha.hpp"
 #include "psph/io/snapshot_writer.hpp"
@@ -245,17 +246,17 @@ void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) 
 }
 
 void Simulation::initialize_thermal(ThermalVariable ic_thermal) {
-  const ThermalVariable evolved = evolved_variable(setup_.hydro.formulation);
   if (setup_.hydro.eos == EquationOfState::isothermal) {  // A = c_s^2 whatever the ICs hold
     initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(owned_all(), false); }, domain_,
                              domain_.owned());
-  } else if (ic_thermal == ThermalVariable::entropy && evolved == ThermalVariable::entropy) {
-    p_.thermal_pred = p_.entropy;
-  } else if (ic_thermal == ThermalVariable::entropy) {
-    throw InputError(fmt::format("{}: SphFormulation: {} evolves u, but the ICs give entropy A; "
-                                 "give InternalEnergy (u) in the IC file",
-                                 setup_.params->key_location("SphFormulation"),
-                                 formulation_name(setup_.hydro.formulation)));
+  } else if (ic_thermal == ThermalVariable::entropy) {  // the state, if the formulation evolves A
+    const EvolvedField evolved = evolved_field(setup_.hydro.formulation);
+    if (evolved.variable != ic_thermal)
+      throw InputError(fmt::format("{}: SphFormulation: {} evolves u, but the ICs give entropy A; "
+                                   "give InternalEnergy (u) in the IC file",
+                                   setup_.params->key_location("SphFormulation"),
+                                   formulation_name(setup_.hydro)));
+    p_.thermal_pred = evolved.of(p_);
   } else {
     domain_.collectively([&] { require_positive_internal_energy(p_, domain_.owned()); });
     initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(owned_all(), false); }, domain_,
@@ -360,11 +361,11 @@ void Simulation::write_snapshot() {
     info.box = setup_.box;
     info.units = setup_.units;
     info.gamma = setup_.hydro.gas().gamma;  // the exponent of P = A rho^gamma (1: isothermal)
-    info.formulation = std::string(formulation_name(setup_.hydro.formulation));
+    info.formulation = std::string(formulation_name(setup_.hydro));
     info.kernel = std::string(kernel_name(setup_.hydro.kernel));
     info.num_ngb = setup_.hydro.num_ngb;
     info.parameters = setup_.params->used();
-    info.evolved = evolved_variable(setup_.hydro.formulation);
+    info.evolved = evolved_field(setup_.hydro.formulation).variable;
     info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
     info.write_potential = gravity_.has_value();
     domain_.collectively([&] {

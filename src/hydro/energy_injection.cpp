@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 
 #include "psph/core/error.hpp"
-#include "psph/hydro/conserved_totals.hpp"
+#include "psph/hydro/formulation.hpp"
 #include "psph/kernels/kernel.hpp"
 
 namespace psph {
@@ -99,15 +99,17 @@ std::vector<double> energy_shares(const Nearest& n, const Injection& inj, Kernel
   return share;
 }
 
+// E_th = sum m u over this rank's particles, summed over ranks.
+template <class Volume>
 double thermal_energy(const Particles& p, std::size_t owned, const GasLaw& gas,
                       const Reductions& reductions) {
   double e = 0.0;
-  for (std::size_t i = 0; i < owned; ++i)
-    e += p.mass[i] * consistent_internal_energy(p, i, gas);
+  for (std::size_t i = 0; i < owned; ++i) e += p.mass[i] * Volume::internal_energy_of(p, i, gas);
   return reductions.sum(e);
 }
 
 // F(lambda) = E_th(A0 + lambda dA) - (E_th,before + E) for the heated particles.
+template <class Volume>
 struct EnergyResidual {
   Particles& p;
   const std::vector<std::uint32_t>& heated;
@@ -122,21 +124,23 @@ struct EnergyResidual {
 
   double operator()(double lambda) {
     for (std::size_t k = 0; k < heated.size(); ++k)
-      p.entropy[heated[k]] = p.thermal_pred[heated[k]] = a0[k] + lambda * da[k];
+      Volume::evolved_field.of(p)[heated[k]] = p.thermal_pred[heated[k]] = a0[k] + lambda * da[k];
     update_density();
     ++updates;
     last_lambda = lambda;
-    return last_residual = thermal_energy(p, owned, gas, reductions) - target;
+    return last_residual = thermal_energy<Volume>(p, owned, gas, reductions) - target;
   }
 };
 
-double residual_at(double lambda, void* f) { return (*static_cast<EnergyResidual*>(f))(lambda); }
+template <class Residual>
+double residual_at(double lambda, void* f) { return (*static_cast<Residual*>(f))(lambda); }
 
 // Brent's method (GSL) on [lo, hi] with F(lo) < 0 < F(hi), to |F| <= tol or a collapsed bracket.
-double solve_lambda(EnergyResidual& f, double lo, double hi, double tol) {
+template <class Residual>
+double solve_lambda(Residual& f, double lo, double hi, double tol) {
   using Solver = std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)>;
   const Solver solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent), gsl_root_fsolver_free);
-  gsl_function fn{&residual_at, &f};
+  gsl_function fn{&residual_at<Residual>, &f};
   gsl_root_fsolver_set(solver.get(), &fn, lo, hi);
   for (int iteration = 0; iteration < 100; ++iteration) {
     gsl_root_fsolver_iterate(solver.get());
@@ -152,7 +156,8 @@ double solve_lambda(EnergyResidual& f, double lo, double hi, double tol) {
 }
 
 // Brackets the root of the increasing F from lambda = 1 (F(0) = -E < 0) and solves for it.
-double bracket_and_solve(EnergyResidual& f, double energy) {
+template <class Residual>
+double bracket_and_solve(Residual& f, double energy) {
   const double tol = 1e-12 * energy;
   const double f1 = f(1.0);
   if (std::abs(f1) <= tol) return 1.0;
@@ -177,6 +182,40 @@ void heated_here(const Nearest& n, InjectionResult& result, std::vector<std::siz
   }
 }
 
+// Adds the shares share[global_k[k]] to the heated particles result.particles[k] for the
+// formulation of Volume (energy: their sum), and fills the rest of result.
+template <class Volume>
+void heat(Particles& p, const HydroConfig& cfg, const std::vector<double>& share,
+          const std::vector<std::size_t>& global_k, double energy,
+          const std::function<void()>& update_density, const Reductions& reductions,
+          std::size_t owned, InjectionResult& result) {
+  const GasLaw gas = cfg.gas();
+  const double before = thermal_energy<Volume>(p, owned, gas, reductions);
+  EnergyResidual<Volume> f{p, result.particles, {}, {}, update_density, reductions, owned,
+                           before + energy, gas};
+  for (std::size_t k = 0; k < result.particles.size(); ++k) {
+    const std::uint32_t i = result.particles[k];
+    f.a0.push_back(p.thermal_pred[i]);
+    const double du = share[global_k[k]] / p.mass[i];
+    const double rho_bar = Volume::rho_bar(p.mass[i], p.weight[i], p.y[i]);
+    f.da.push_back(Volume::thermal_change(gas, du, rho_bar));
+  }
+  if constexpr (Volume::evolves == ThermalVariable::energy) {  // exact: E_th = sum m u
+    for (std::size_t k = 0; k < result.particles.size(); ++k) {
+      const std::uint32_t i = result.particles[k];
+      Volume::evolved_field.of(p)[i] = p.thermal_pred[i] = f.a0[k] + f.da[k];
+    }
+    update_density();
+    result.density_updates = 1;
+  } else {
+    result.lambda = bracket_and_solve(f, energy);
+    if (f.last_lambda != result.lambda) f(result.lambda);
+    result.density_updates = f.updates;
+  }
+  result.relative_error =
+      (thermal_energy<Volume>(p, owned, gas, reductions) - before - energy) / energy;
+}
+
 }  // namespace
 
 InjectionShape parse_injection_shape(std::string_view name) {
@@ -195,32 +234,10 @@ InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& b
   InjectionResult result;
   std::vector<std::size_t> global_k;
   heated_here(n, result, global_k);
-  const double before = thermal_energy(p, owned, cfg.gas(), reductions);
-  EnergyResidual f{p, result.particles, {}, {}, update_density, reductions, owned,
-                   before + inj.energy, cfg.gas()};
-  const bool energy = evolved_variable(cfg.formulation) == ThermalVariable::energy;
-  for (std::size_t k = 0; k < result.particles.size(); ++k) {
-    const std::uint32_t i = result.particles[k];
-    const double rho_bar = p.mass[i] * p.y[i] / p.weight[i];  // m / dV (Hopkins 2012 eq. 8)
-    f.a0.push_back(p.thermal_pred[i]);
-    // u: du = e_k / m_k; A: dA = (gamma - 1) du / rho_bar^(gamma - 1) (docs/equations.md)
-    const double du = share[global_k[k]] / p.mass[i];
-    f.da.push_back(energy ? du : (cfg.gamma - 1.0) * du / std::pow(rho_bar, cfg.gamma - 1.0));
-  }
-  if (energy) {
-    for (std::size_t k = 0; k < result.particles.size(); ++k) {
-      const std::uint32_t i = result.particles[k];
-      p.internal_energy[i] = p.thermal_pred[i] = f.a0[k] + f.da[k];
-    }
-    update_density();
-    result.density_updates = 1;
-  } else {
-    result.lambda = bracket_and_solve(f, inj.energy);
-    if (f.last_lambda != result.lambda) f(result.lambda);
-    result.density_updates = f.updates;
-  }
-  result.relative_error =
-      (thermal_energy(p, owned, cfg.gas(), reductions) - before - inj.energy) / inj.energy;
+  dispatch_volume(cfg.formulation, [&](auto volume) {
+    heat<typename decltype(volume)::type>(p, cfg, share, global_k, inj.energy, update_density,
+                                          reductions, owned, result);
+  });
   return result;
 }
 

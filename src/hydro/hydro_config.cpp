@@ -29,11 +29,12 @@ std::string_view choice_name(E value, const std::array<std::pair<std::string_vie
   return "?";
 }
 
-constexpr std::array<std::pair<std::string_view, SphFormulation>, 4> formulations{{
-    {"density-entropy", SphFormulation::density_entropy},
-    {"pressure-energy", SphFormulation::pressure_energy},
-    {"pressure-entropy", SphFormulation::pressure_entropy},
-    {"morris96", SphFormulation::morris96},
+constexpr auto lagrangian = PressureGradient::lagrangian;
+constexpr std::array<std::pair<std::string_view, FormulationChoice>, 4> formulations{{
+    {"density-entropy", {SphFormulation::density_entropy, lagrangian}},
+    {"pressure-energy", {SphFormulation::pressure_energy, lagrangian}},
+    {"pressure-entropy", {SphFormulation::pressure_entropy, lagrangian}},
+    {"morris96", {SphFormulation::density_entropy, PressureGradient::morris96}},
 }};
 constexpr std::array<std::pair<std::string_view, SmoothingLengthWeight>, 2> h_weights{{
     {"number", SmoothingLengthWeight::number},
@@ -55,10 +56,6 @@ constexpr std::array<std::pair<std::string_view, EquationOfState>, 2> equations_
 
 }  // namespace
 
-ThermalVariable evolved_variable(SphFormulation f) {
-  return f == SphFormulation::pressure_energy ? ThermalVariable::energy : ThermalVariable::entropy;
-}
-
 void check_equation_of_state(const HydroConfig& cfg) {
   if (cfg.eos != EquationOfState::isothermal) return;
   if (cfg.formulation == SphFormulation::pressure_energy)
@@ -73,7 +70,7 @@ void check_equation_of_state(const HydroConfig& cfg) {
                                             cfg.isothermal_sound_speed));
 }
 
-SphFormulation parse_sph_formulation(std::string_view name) {
+FormulationChoice parse_sph_formulation(std::string_view name) {
   return parse_choice(name, formulations, "SphFormulation");
 }
 SmoothingLengthWeight parse_smoothing_length_weight(std::string_view name) {
@@ -88,6 +85,8 @@ ConductionScheme parse_conduction_scheme(std::string_view name) {
 EquationOfState parse_equation_of_state(std::string_view name) {
   return parse_choice(name, equations_of_state, "EquationOfState");
 }
-std::string_view formulation_name(SphFormulation f) { return choice_name(f, formulations); }
+std::string_view formulation_name(const HydroConfig& cfg) {
+  return choice_name(FormulationChoice{cfg.formulation, cfg.pressure_gradient}, formulations);
+}
 
 }  // namespace psph

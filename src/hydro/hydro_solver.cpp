@@ -1,5 +1,7 @@
 #include "psph/hydro/hydro_solver.hpp"
 
+#include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "psph/hydro/density_loop.hpp"
@@ -39,20 +41,23 @@ std::unique_ptr<HydroSolver> with_h_weight(const HydroConfig& cfg) {
   return std::make_unique<HydroSolverImpl<Formulation<Volume, NumberWeight, G>, K>>(cfg);
 }
 
+// The Morris (1996) gradient exists for the density-entropy volume only.
+template <class Volume, class K>
+std::unique_ptr<HydroSolver> with_gradient(const HydroConfig& cfg) {
+  if constexpr (std::is_same_v<Volume, DensityVolume>)
+    if (cfg.pressure_gradient == PressureGradient::morris96)
+      return with_h_weight<Volume, PressureGradient::morris96, K>(cfg);
+  if (cfg.pressure_gradient != PressureGradient::lagrangian)
+    throw std::invalid_argument("the Morris (1996) pressure gradient needs the density-entropy "
+                                "volume");
+  return with_h_weight<Volume, PressureGradient::lagrangian, K>(cfg);
+}
+
 template <class K>
 std::unique_ptr<HydroSolver> for_kernel(const HydroConfig& cfg) {
-  constexpr auto lagrangian = PressureGradient::lagrangian;
-  switch (cfg.formulation) {
-    case SphFormulation::density_entropy:
-      return with_h_weight<DensityVolume, lagrangian, K>(cfg);
-    case SphFormulation::pressure_energy:
-      return with_h_weight<EnergyVolume, lagrangian, K>(cfg);
-    case SphFormulation::pressure_entropy:
-      return with_h_weight<EntropyVolume, lagrangian, K>(cfg);
-    case SphFormulation::morris96:
-      return with_h_weight<DensityVolume, PressureGradient::morris96, K>(cfg);
-  }
-  return nullptr;
+  return dispatch_volume(cfg.formulation, [&](auto volume) {
+    return with_gradient<typename decltype(volume)::type, K>(cfg);
+  });
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ namespace psph {
 HierarchicalStepper::HierarchicalStepper(const TimestepConfig& steps, const HydroConfig& hydro,
                                          const Box& box, std::size_t n,
                                          const Reductions& reductions)
-    : cfg_(steps), hydro_cfg_(hydro), box_(box), reductions_(&reductions) {
+    : cfg_(steps), viscosity_(hydro.viscosity), evolved_(evolved_field(hydro.formulation)),
+      box_(box), reductions_(&reductions) {
   steps_.resize(n);
 }
 
@@ -86,9 +87,8 @@ void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
     steps_.begin[i] = now_;
     steps_.end[i] = now_ + Timeline::step(bins[k]);
   }
-  half_kicks(p, active, half_steps(steps_, timeline_, active), hydro_cfg_);
-  apply_wake_ups(p, steps_, timeline_, now_, wake_ups, box_,
-                 evolved_variable(hydro_cfg_.formulation));
+  half_kicks(p, active, half_steps(steps_, timeline_, active), evolved_, viscosity_);
+  apply_wake_ups(p, steps_, timeline_, now_, wake_ups, box_, evolved_);
   woken_.clear();
   for (const WakeUp& w : wake_ups) woken_.push_back(w.particle);
 }
@@ -97,7 +97,7 @@ double HierarchicalStepper::drift_to_next(Particles& p, HydroSolver& hydro) {
   // Ticks below 2^53 are exact as doubles.
   const Tick next = static_cast<Tick>(reductions_->min(static_cast<double>(steps_.next_end())));
   const double dt = timeline_.duration(now_, next);
-  drift(p, dt, box_, evolved_variable(hydro_cfg_.formulation));
+  drift(p, dt, box_, evolved_);
   std::vector<std::uint32_t> all(p.size());
   std::iota(all.begin(), all.end(), 0u);
   hydro.predict(p, all, dt);
@@ -180,8 +180,8 @@ std::vector<std::uint32_t> HierarchicalStepper::density_set(
 
 void HierarchicalStepper::finish_steps(Particles& p, HydroSolver& hydro,
                                        std::span<const std::uint32_t> active) {
-  half_kicks(p, active, half_steps(steps_, timeline_, active), hydro_cfg_);
-  synchronize_predicted(p, active, evolved_variable(hydro_cfg_.formulation));
+  half_kicks(p, active, half_steps(steps_, timeline_, active), evolved_, viscosity_);
+  synchronize_predicted(p, active, evolved_);
   hydro.predict(p, active, 0.0);
 }
 

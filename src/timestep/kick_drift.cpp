@@ -12,20 +12,12 @@
 namespace psph {
 namespace {
 
-std::vector<double>& evolved_field(Particles& p, ThermalVariable evolved) {
-  return evolved == ThermalVariable::entropy ? p.entropy : p.internal_energy;
-}
-
-std::string_view field_name(ThermalVariable evolved) {
-  return evolved == ThermalVariable::entropy ? "entropy" : "internal energy";
-}
-
 RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_view what,
-                              ThermalVariable evolved, double old_value, double dt) {
+                              const EvolvedField& evolved, double old_value, double dt) {
   return RunError(fmt::format(
       "{}: {} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}) would become {:.6g} (from {:.6g} "
       "with rate {:.6g} over dt = {:.6g})",
-      what, field_name(evolved), p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i],
+      what, evolved.name, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i],
       old_value + p.dthermal_dt[i] * dt, old_value, p.dthermal_dt[i], dt));
 }
 
@@ -48,12 +40,12 @@ std::int64_t advance_thermal(std::vector<double>& field, const std::vector<doubl
 // kick() with the step of active[k] given by dt_of(k).
 template <class StepOf>
 void kick_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of,
-               ThermalVariable evolved) {
+               const EvolvedField& evolved) {
   const auto n = static_cast<std::int64_t>(active.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k)
     for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt_of(k);
-  std::vector<double>& thermal = evolved_field(p, evolved);
+  std::vector<double>& thermal = evolved.of(p);
   const auto at = [active](std::int64_t k) { return active[k]; };
   if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, dt_of); bad < n)
     throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt_of(bad));
@@ -61,16 +53,17 @@ void kick_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of
 
 }  // namespace
 
-void kick(Particles& p, std::span<const std::uint32_t> active, double dt, ThermalVariable evolved) {
+void kick(Particles& p, std::span<const std::uint32_t> active, double dt,
+          const EvolvedField& evolved) {
   kick_each(p, active, [dt](std::int64_t) { return dt; }, evolved);
 }
 
 void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
-          ThermalVariable evolved) {
+          const EvolvedField& evolved) {
   kick_each(p, active, [dt](std::int64_t k) { return dt[k]; }, evolved);
 }
 
-void drift(Particles& p, double dt, const Box& box, ThermalVariable evolved) {
+void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved) {
   const auto n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -89,8 +82,8 @@ void drift(Particles& p, double dt, const Box& box, ThermalVariable evolved) {
 }
 
 void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,
-                           ThermalVariable evolved) {
-  const std::vector<double>& thermal = evolved_field(p, evolved);
+                           const EvolvedField& evolved) {
+  const std::vector<double>& thermal = evolved.of(p);
   const auto n = static_cast<std::int64_t>(active.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {

@@ -16,13 +16,13 @@ std::vector<double> half_steps(const ParticleSteps& steps, const Timeline& timel
 }
 
 void half_kicks(Particles& p, std::span<const std::uint32_t> which, std::span<const double> half,
-                const HydroConfig& cfg) {
-  kick(p, which, half, evolved_variable(cfg.formulation));
-  evolve_alpha(p, which, half, cfg.viscosity);
+                const EvolvedField& evolved, const ViscosityConfig& viscosity) {
+  kick(p, which, half, evolved);
+  evolve_alpha(p, which, half, viscosity);
 }
 
 void apply_wake_ups(Particles& p, ParticleSteps& steps, const Timeline& timeline, Tick now,
-                    std::span<const WakeUp> wake_ups, const Box& box, ThermalVariable evolved) {
+                    std::span<const WakeUp> wake_ups, const Box& box, const EvolvedField& evolved) {
   std::vector<std::uint32_t> woken(wake_ups.size());
   std::vector<double> correction(wake_ups.size());
   for (std::size_t k = 0; k < wake_ups.size(); ++k) {

@@ -32,7 +32,7 @@ inline StepRequest courant_timestep(const Particles& p, std::span<const std::uin
 template <class ComputeForces>
 void kdk_step(Particles& p, const Box& box, const HydroConfig& cfg,
               std::span<const std::uint32_t> all, double dt, ComputeForces&& compute_forces) {
-  const ThermalVariable evolved = evolved_variable(cfg.formulation);
+  const EvolvedField evolved = evolved_field(cfg.formulation);
   kick(p, all, 0.5 * dt, evolved);
   evolve_alpha(p, all, 0.5 * dt, cfg.viscosity);
   drift(p, dt, box, evolved);

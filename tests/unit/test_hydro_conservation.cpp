@@ -117,7 +117,8 @@ INSTANTIATE_TEST_SUITE_P(SixSchemes, HydroConservation, testing::ValuesIn(exact_
 // and must show a momentum error far above roundoff on the same particles.
 TEST(HydroConservationMorris96, MomentumIsNotConserved) {
   const Budget b = evaluate_blob(
-      viscous({SphFormulation::morris96, SmoothingLengthWeight::same, "morris96"}));
+      viscous({SphFormulation::density_entropy, SmoothingLengthWeight::same, "morris96",
+               EquationOfState::adiabatic, PressureGradient::morris96}));
   std::printf("[ conserve ] morris96                   |sum F|/sum|F| = %.2e\n",
               b.momentum / b.momentum_scale);
   EXPECT_GT(b.momentum, 1e-6 * b.momentum_scale);

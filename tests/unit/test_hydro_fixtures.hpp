@@ -29,6 +29,7 @@ struct Scheme {
   SmoothingLengthWeight h_weight;
   std::string name;
   EquationOfState eos = EquationOfState::adiabatic;
+  PressureGradient pressure_gradient = PressureGradient::lagrangian;
 };
 
 // c_s of the isothermal schemes: not 1, so that a c_s^2 lost or doubled shows.
@@ -66,6 +67,7 @@ inline HydroConfig config_for(const Scheme& s) {
   HydroConfig cfg;
   cfg.formulation = s.formulation;
   cfg.h_weight = s.h_weight;
+  cfg.pressure_gradient = s.pressure_gradient;
   cfg.kernel = KernelType::cubic_spline;
   cfg.num_ngb = 32.0;
   cfg.max_ngb_deviation = 1e-10;
@@ -145,7 +147,7 @@ inline void start_state(Particles& p, const HydroConfig& cfg) {
   if (cfg.eos == EquationOfState::isothermal)
     std::fill(p.entropy.begin(), p.entropy.end(), cfg.gas().isothermal_c2);
   initialize_alpha(p, cfg.viscosity);
-  synchronize_predicted(p, all_indices(p), evolved_variable(cfg.formulation));
+  synchronize_predicted(p, all_indices(p), evolved_field(cfg.formulation));
 }
 
 }  // namespace psph::test

@@ -179,7 +179,9 @@ class IsothermalRun {
     *removed_fraction = removed / e_kin0;
     return (e - e0) / e_kin0;
   }
-  double courant_step() const { return courant_timestep(p_, all_, TimestepConfig{}.courant_fac).dt; }
+  double courant_step() const {
+    return courant_timestep(p_, all_, TimestepConfig{}.courant_fac).dt;
+  }
 
  private:
   double heat_rate() const {

@@ -18,7 +18,7 @@ TEST(TimestepKickDrift, DriftWrapsIntoThePeriodicBox) {
   p.pos[0] = {0.95, 0.05}, p.pos[1] = {1.9, 0.1}, p.pos[2] = {2.9, 0.1};
   p.vel[0] = {1.0, -1.0}, p.vel[1] = {1.0, -1.0}, p.vel[2] = {1.0, -1.0};
   p.thermal_pred = {1.0, 1.0};
-  drift(p, 0.2, box, ThermalVariable::entropy);
+  drift(p, 0.2, box, DensityVolume::evolved_field);
   for (int a = 0; a < 3; ++a)
     for (int i = 0; i < 2; ++i) {
       EXPECT_GE(p.pos[a][i], 0.0);
@@ -49,7 +49,7 @@ TEST(TimestepKickDrift, KickNeverMakesTheThermalVariableNonPositive) {
   p.internal_energy = {1.0, 1.0, 1.0};
   p.dthermal_dt = {-1.0, -30.0, 5.0};  // ID 2 would reach -2 over dt = 0.1
   try {
-    kick(p, all_indices(p), 0.1, ThermalVariable::energy);
+    kick(p, all_indices(p), 0.1, EnergyVolume::evolved_field);
     FAIL() << "expected a RunError";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("particle ID 2 "), std::string::npos) << e.what();

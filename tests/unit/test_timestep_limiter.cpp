@@ -156,11 +156,12 @@ TEST(TimestepLimiter, WakeUpGivesTheStateOfTheShorterStep) {
   steps.begin[0] = 0, steps.end[0] = Timeline::ticks, steps.bin[0] = Timeline::max_bin;
   HydroConfig cfg = inviscid(blast_config());
   const std::vector<std::uint32_t> one{0};
-  half_kicks(p, one, half_steps(steps, t, one), cfg);
+  half_kicks(p, one, half_steps(steps, t, one), evolved_field(cfg.formulation), cfg.viscosity);
   const Box box{{10.0, 10.0, 10.0}, true};
-  drift(p, 0.25, box, ThermalVariable::entropy);
+  drift(p, 0.25, box, DensityVolume::evolved_field);
   const WakeUp w{0, Timeline::ticks / 2};
-  apply_wake_ups(p, steps, t, Timeline::ticks / 4, std::span(&w, 1), box, ThermalVariable::entropy);
+  apply_wake_ups(p, steps, t, Timeline::ticks / 4, std::span(&w, 1), box,
+                 DensityVolume::evolved_field);
   EXPECT_EQ(steps.end[0], Timeline::ticks / 2);
   // All quantities are sums of a few terms with powers-of-two factors: exact to a few ulp.
   for (int d = 0; d < 3; ++d) {

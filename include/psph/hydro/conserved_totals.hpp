@@ -12,7 +12,7 @@ namespace psph {
 
 struct ConservedTotals {
   double kinetic = 0.0;  // sum m v^2 / 2
-  double thermal = 0.0;  // sum m u_i, u_i the energy the EOM conserves (consistent_internal_energy)
+  double thermal = 0.0;  // sum m u_i, u_i the energy the EOM conserves (GasLaw::specific_energy)
   double potential = 0.0;  // sum m phi / 2 with self-gravity, set by the caller (else 0)
   double total = 0.0;    // kinetic + thermal + potential
   std::array<double, 3> momentum{};          // sum m v
@@ -32,9 +32,5 @@ ConservedTotals conserved_totals(const Particles& p, const HydroConfig& cfg,
                                  std::size_t owned = SIZE_MAX);
 // Every component summed over ranks (ordered sums), total recomputed from the sums.
 ConservedTotals summed_over_ranks(const ConservedTotals& local, const Reductions& reductions);
-
-// The specific internal energy the EOM conserves (GasLaw::specific_energy): adiabatic gas
-// u_i = P_i dV_i / ((gamma - 1) m_i), isothermal gas u_i = c_s^2 ln(m_i / dV_i).
-double consistent_internal_energy(const Particles& p, std::size_t i, const GasLaw& gas);
 
 }  // namespace psph

@@ -34,7 +34,7 @@ struct alignas(64) ForceInput {
   double a;                 // grad-h factor a (0 with GradHTerms off)
   double pressure, rho, c;  // rho: kernel mass density (viscosity, Morris 1996)
   double alpha, balsara;    // viscosity coefficient, Balsara factor (1 with the switch off)
-  double g;                 // heating weight (EntropyVolume::heating_weight; else 0)
+  double g;                 // heating weight (Formulation::heating_weight; 0 if none)
   double u;                 // specific internal energy P dV / ((gamma - 1) m) (conduction)
 };
 
@@ -50,18 +50,10 @@ struct ForceSums {
 namespace force_detail {
 
 template <class Form>
-double heating_weight(double x, double y, double a, double gamma) {
-  if constexpr (Form::volume::heating_needs_neighbour_sum)
-    return Form::volume::heating_weight(x, y, a, gamma, Form::h_weight::tracks_x);
-  else return 0.0;
-}
-
-template <class Form>
 ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& cfg,
                        const GasLaw& gas) {
   const ViscosityConfig& v = cfg.viscosity;
   const double x = p.weight[i];
-  const double dV = x / p.y[i];
   return ForceInput{
       .vx = p.vel_pred[0][i], .vy = p.vel_pred[1][i], .vz = p.vel_pred[2][i],
       .h_inv = 1.0 / p.h[i], .mass = p.mass[i],
@@ -71,8 +63,8 @@ ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& c
       .pressure = p.pressure[i], .rho = p.density[i], .c = p.sound_speed[i],
       .alpha = v.scheme == ViscosityScheme::constant ? v.alpha : p.alpha[i],
       .balsara = pair_shear_limiter(v, p.div_v[i], p.curl_v[i], p.sound_speed[i], p.h[i]),
-      .g = heating_weight<Form>(x, p.y[i], p.gradh[i], gas.gamma),
-      .u = gas.specific_energy(p.pressure[i], dV, p.mass[i])};
+      .g = Form::heating_weight(x, p.y[i], p.gradh[i], gas.gamma),
+      .u = Form::internal_energy(gas, p.pressure[i], p.mass[i], x, p.y[i])};
 }
 
 // What the pair (a = i, b = j) adds to the sums of i: -total dx to the force, to du/dt and the
@@ -161,9 +153,8 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
     // m_i du_i = (dE_th/dA_i) dA_i: viscous and conductive heating into A, conserving energy
     // (formulation.hpp).
     const HeatingState k{.m = p.mass[i], .x = p.weight[i], .y = p.y[i], .A = p.thermal_pred[i],
-                         .a = p.gradh[i], .neighbour_sum = s.heat_sum, .gamma = gas.gamma,
-                         .h_tracks_x = Form::h_weight::tracks_x};
-    p.dthermal_dt[i] = s.du_dissipative / Form::volume::energy_per_entropy(k);
+                         .a = p.gradh[i], .neighbour_sum = s.heat_sum, .gamma = gas.gamma};
+    p.dthermal_dt[i] = s.du_dissipative / Form::energy_per_entropy(k);
   }
 }
 

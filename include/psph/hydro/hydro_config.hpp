@@ -9,13 +9,18 @@
 
 namespace psph {
 
-// Equations of motion (SphFormulation).
+// The formulation of the equations of motion (SphFormulation; formulation.hpp): its volume
+// weight x and evolved variable.
 enum class SphFormulation {
   density_entropy,   // x = m, evolves A (Hopkins 2012 eq. 14)
   pressure_energy,   // x = (gamma-1) m u, evolves u (eq. 15-18)
   pressure_entropy,  // x = m A^(1/gamma), evolves A (eq. 19-22)
-  morris96,          // x = m, evolves A, non-conservative (P_j - P_i)/(rho_i rho_j) gradient
 };
+
+// The pressure-gradient term: the general Lagrangian EOM (docs/equations.md), or the
+// non-conservative (P_j - P_i) / (rho_i rho_j) form of Morris (1996), which uses the
+// density-entropy volume ("SphFormulation morris96" in the parameter file).
+enum class PressureGradient { lagrangian, morris96 };
 
 // xtilde of the smoothing-length constraint (SmoothingLengthWeight): "same" = x, "number" = 1.
 enum class SmoothingLengthWeight { same, number };
@@ -50,6 +55,7 @@ struct ConductionConfig {
 
 struct HydroConfig {
   SphFormulation formulation = SphFormulation::pressure_entropy;
+  PressureGradient pressure_gradient = PressureGradient::lagrangian;
   SmoothingLengthWeight h_weight = SmoothingLengthWeight::number;
   bool grad_h_terms = true;  // GradHTerms; false sets f_ij = 1
   KernelType kernel = KernelType::cubic_spline;
@@ -70,19 +76,26 @@ struct HydroConfig {
   }
 };
 
-ThermalVariable evolved_variable(SphFormulation f);
-
 // Throws std::invalid_argument (one line) for an equation of state the settings cannot use:
 // isothermal gas with pressure-energy (its x = (gamma - 1) m u has no isothermal limit), with
 // price08 conduction (no thermal energy to conduct) or with IsothermalSoundSpeed <= 0.
 void check_equation_of_state(const HydroConfig& cfg);
 
+// A value of SphFormulation: the formulation and its pressure gradient ("morris96" is
+// density-entropy with the Morris 1996 gradient).
+struct FormulationChoice {
+  SphFormulation formulation;
+  PressureGradient pressure_gradient;
+  bool operator==(const FormulationChoice&) const = default;
+};
+
 // Parameter-file names <-> enums; parse_* throw std::invalid_argument naming the bad value.
-SphFormulation parse_sph_formulation(std::string_view name);
+FormulationChoice parse_sph_formulation(std::string_view name);
 SmoothingLengthWeight parse_smoothing_length_weight(std::string_view name);
 ViscosityScheme parse_viscosity_scheme(std::string_view name);
 ConductionScheme parse_conduction_scheme(std::string_view name);
 EquationOfState parse_equation_of_state(std::string_view name);
-std::string_view formulation_name(SphFormulation f);
+// The SphFormulation name of cfg's formulation and pressure gradient.
+std::string_view formulation_name(const HydroConfig& cfg);
 
 }  // namespace psph

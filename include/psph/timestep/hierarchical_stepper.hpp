@@ -26,6 +26,7 @@
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/core/reductions.hpp"
+#include "psph/hydro/formulation.hpp"
 #include "psph/hydro/hydro_config.hpp"
 #include "psph/hydro/hydro_solver.hpp"
 #include "psph/timestep/ghost_steps.hpp"
@@ -99,7 +100,8 @@ class HierarchicalStepper {
                         std::vector<std::uint8_t>& in_set) const;
 
   TimestepConfig cfg_;
-  HydroConfig hydro_cfg_;
+  ViscosityConfig viscosity_;  // of the alpha evolution in the kicks
+  EvolvedField evolved_;       // the formulation's thermal variable, which the kicks advance
   Box box_;
   Timeline timeline_{0.0, 0.0};
   Tick now_ = Timeline::ticks;

@@ -9,6 +9,7 @@
 
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
+#include "psph/hydro/formulation.hpp"
 #include "psph/hydro/hydro_config.hpp"
 #include "psph/timestep/particle_steps.hpp"
 #include "psph/timestep/timestep_limiter.hpp"
@@ -21,7 +22,7 @@ std::vector<double> half_steps(const ParticleSteps& steps, const Timeline& timel
 
 // v, the evolved thermal variable and alpha of which[k] advanced over half[k].
 void half_kicks(Particles& p, std::span<const std::uint32_t> which, std::span<const double> half,
-                const HydroConfig& cfg);
+                const EvolvedField& evolved, const ViscosityConfig& viscosity);
 
 // Cuts the step [b, e] of each woken particle to [b, w.end] at tick `now` (b <= now < w.end < e).
 // Its opening kick was made for (e - b) / 2 with the rates of b; a kick of (w.end - e) / 2 with
@@ -29,6 +30,6 @@ void half_kicks(Particles& p, std::span<const std::uint32_t> which, std::span<co
 // (now - b). The particle is then exactly where a KDK step [b, w.end] would have put it: the
 // correction creates neither momentum nor energy. alpha keeps its longer opening update.
 void apply_wake_ups(Particles& p, ParticleSteps& steps, const Timeline& timeline, Tick now,
-                    std::span<const WakeUp> wake_ups, const Box& box, ThermalVariable evolved);
+                    std::span<const WakeUp> wake_ups, const Box& box, const EvolvedField& evolved);
 
 }  // namespace psph
