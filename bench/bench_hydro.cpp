@@ -14,7 +14,8 @@
 #include "psph/core/constants.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/hydro/hydro_solver.hpp"
-#include "psph/hydro/leapfrog.hpp"
+#include "psph/hydro/viscosity_alpha.hpp"
+#include "psph/timestep/kick_drift.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {
@@ -65,7 +66,7 @@ struct Workload {
     p.permute(tree.order());
     tree.relabel_in_tree_order();
     initialize_alpha(p, cfg.viscosity);
-    synchronize_predicted(p, all, evolved_variable(cfg.formulation));
+    synchronize_predicted(p, all, evolved_field(cfg.formulation));
     solver->density(p, tree, box, all);  // converged h: the state after a previous step
     h_converged = p.h;
   }

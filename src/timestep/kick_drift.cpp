@@ -1,0 +1,96 @@
+#include "psph/timestep/kick_drift.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "psph/core/error.hpp"
+#include "psph/hydro/parallel_threshold.hpp"
+
+namespace psph {
+namespace {
+
+RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_view what,
+                              const EvolvedField& evolved, double old_value, double dt) {
+  return RunError(fmt::format(
+      "{}: {} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}) would become {:.6g} (from {:.6g} "
+      "with rate {:.6g} over dt = {:.6g})",
+      what, evolved.name, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i],
+      old_value + p.dthermal_dt[i] * dt, old_value, p.dthermal_dt[i], dt));
+}
+
+// Adds rate[i] * dt_of(k) to field[i] for i = index(k), k < n; returns the first position k
+// whose result would be <= 0 (n if none), leaving it unchanged.
+template <class Index, class StepOf>
+std::int64_t advance_thermal(std::vector<double>& field, const std::vector<double>& rate,
+                             std::int64_t n, Index index, StepOf dt_of) {
+  std::int64_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = index(k);
+    const double next = field[i] + rate[i] * dt_of(k);
+    if (next > 0.0) field[i] = next;
+    else bad = std::min(bad, k);
+  }
+  return bad;
+}
+
+// kick() with the step of active[k] given by dt_of(k).
+template <class StepOf>
+void kick_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of,
+               const EvolvedField& evolved) {
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt_of(k);
+  std::vector<double>& thermal = evolved.of(p);
+  const auto at = [active](std::int64_t k) { return active[k]; };
+  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, dt_of); bad < n)
+    throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt_of(bad));
+}
+
+}  // namespace
+
+void kick(Particles& p, std::span<const std::uint32_t> active, double dt,
+          const EvolvedField& evolved) {
+  kick_each(p, active, [dt](std::int64_t) { return dt; }, evolved);
+}
+
+void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
+          const EvolvedField& evolved) {
+  kick_each(p, active, [dt](std::int64_t k) { return dt[k]; }, evolved);
+}
+
+void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved) {
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      p.pos[a][i] = box.into_box(p.pos[a][i] + p.vel[a][i] * dt, a);
+      p.vel_pred[a][i] += p.acc[a][i] * dt;
+    }
+    // h ~ rho^(-1/3): the prediction for inactive particles, the first guess of the h solve
+    p.h[i] *= std::exp(p.div_v[i] * dt / 3.0);
+  }
+  const auto identity = [](std::int64_t k) { return static_cast<std::uint32_t>(k); };
+  const auto step = [dt](std::int64_t) { return dt; };
+  if (const auto bad = advance_thermal(p.thermal_pred, p.dthermal_dt, n, identity, step); bad < n)
+    throw non_positive_thermal(p, static_cast<std::uint32_t>(bad), "drift (prediction)", evolved,
+                               p.thermal_pred[bad], dt);
+}
+
+void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,
+                           const EvolvedField& evolved) {
+  const std::vector<double>& thermal = evolved.of(p);
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = active[k];
+    for (int a = 0; a < 3; ++a) p.vel_pred[a][i] = p.vel[a][i];
+    p.thermal_pred[i] = thermal[i];
+  }
+}
+
+}  // namespace psph
