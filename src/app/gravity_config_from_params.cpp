@@ -33,9 +33,8 @@ gravity::GravityConfig gravity_config_from_params(const params::ParamSet& params
   c.softening_gas = params.real("SofteningGas");
   const double g = params.real("GravityConstantInternal");
   c.options.g = g > 0.0 ? g : gravity::gravitational_constant(units);
-  c.options.criterion = params.integer("TypeOfOpeningCriterion") == 0
-                            ? gravity::OpeningCriterion::geometric
-                            : gravity::OpeningCriterion::relative;
+  c.options.criterion =  // a code in the registry's range of the enum's values
+      static_cast<gravity::OpeningCriterion>(params.integer("TypeOfOpeningCriterion"));
   c.options.opening_angle = params.real("ErrTolTheta");
   c.options.err_tol_force_acc = params.real("ErrTolForceAcc");
   return c;

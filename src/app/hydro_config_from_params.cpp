@@ -13,7 +13,7 @@ namespace {
 // GammaAdiabatic then not), an isothermal gas only where it is defined (check_equation_of_state)
 // and never heated.
 void read_equation_of_state(const params::ParamSet& params, HydroConfig& cfg) {
-  cfg.eos = parse_equation_of_state(params.text("EquationOfState"));
+  cfg.eos = params.choice("EquationOfState", equation_of_state_choices);
   const bool isothermal = cfg.eos == EquationOfState::isothermal;
   const bool given = params.has("IsothermalSoundSpeed");
   if (isothermal && !given)
@@ -45,20 +45,20 @@ void read_equation_of_state(const params::ParamSet& params, HydroConfig& cfg) {
 
 HydroConfig hydro_config_from_params(const params::ParamSet& params) {
   HydroConfig cfg;
-  cfg.formulation = parse_sph_formulation(params.text("SphFormulation"));
-  cfg.h_weight = parse_smoothing_length_weight(params.text("SmoothingLengthWeight"));
+  cfg.formulation = params.choice("SphFormulation", sph_formulation_choices);
+  cfg.h_weight = params.choice("SmoothingLengthWeight", smoothing_length_weight_choices);
   cfg.grad_h_terms = params.flag("GradHTerms");
   cfg.kernel = parse_kernel_type(params.text("KernelType"));
   cfg.num_ngb = params.has("DesNumNgb") ? params.real("DesNumNgb")
                                          : kernel_default_num_ngb(cfg.kernel);
   cfg.max_ngb_deviation = params.real("MaxNumNgbDeviation");
   cfg.gamma = params.real("GammaAdiabatic");
-  cfg.viscosity.scheme = parse_viscosity_scheme(params.text("ArtViscScheme"));
+  cfg.viscosity.scheme = params.choice("ArtViscScheme", viscosity_scheme_choices);
   cfg.viscosity.alpha = params.real("ArtBulkViscConst");
   cfg.viscosity.alpha_min = params.real("ArtViscAlphaMin");
   cfg.viscosity.decay_factor = params.real("ArtViscDecayTime");
   cfg.viscosity.balsara = params.flag("BalsaraSwitch");
-  cfg.conduction.scheme = parse_conduction_scheme(params.text("ArtCondScheme"));
+  cfg.conduction.scheme = params.choice("ArtCondScheme", conduction_scheme_choices);
   cfg.conduction.alpha = params.real("ArtCondConst");
   cfg.courant_fac = params.real("CourantFac");
   read_equation_of_state(params, cfg);

@@ -89,7 +89,7 @@ void Simulation::report_stop(int signal) const {
              "psph: stopped by {}: restart set written at step {}, time {:.9g} into {}; "
              "continue with psph -r {}\n",
              stop_signal_name(signal), step_, time_, (setup_.output_dir / "restart").string(),
-             setup_.params->source());
+             setup_.param_file);
 }
 
 RestartHeader Simulation::restart_header() const {
@@ -101,7 +101,7 @@ RestartHeader Simulation::restart_header() const {
   h.total_particles = totals.count;
   h.total_mass = totals.mass;
   h.particles_in_file = domain_.owned();
-  h.physics_keys = physics_keys_text(*setup_.params);
+  h.physics_keys = setup_.physics_keys;
   h.physics_checksum = keys_checksum(h.physics_keys);
   return h;
 }

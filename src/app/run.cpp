@@ -43,14 +43,15 @@ std::string locate_ic(const params::ParamSet& params) {
   return here || beside.empty() ? given.string() : beside.string();
 }
 
-void create_output_dir(const RunSetup& setup, const Domain& domain) {
+void create_output_dir(const params::ParamSet& params, const RunSetup& setup,
+                       const Domain& domain) {
   domain.collectively([&] {
     if (!domain.is_root()) return;
     std::error_code ec;
     std::filesystem::create_directories(setup.output_dir, ec);
     if (ec)
       throw InputError(fmt::format("{}: OutputDir: cannot create '{}': {}",
-                                   setup.params->key_location("OutputDir"),
+                                   params.key_location("OutputDir"),
                                    setup.output_dir.string(), ec.message()));
   });
 }
@@ -68,9 +69,10 @@ InitialConditions read_ics(const params::ParamSet& params, const Domain& domain)
   return read_initial_conditions(path);
 }
 
-RunEnd evolve(Simulation& sim, const RunSetup& setup, const Domain& domain) {
-  create_output_dir(setup, domain);
-  RestartSchedule schedule(*setup.params);
+RunEnd evolve(Simulation& sim, const params::ParamSet& params, const RunSetup& setup,
+              const Domain& domain) {
+  create_output_dir(params, setup, domain);
+  RestartSchedule schedule(params);
   install_stop_signal_handlers();
   return guarded("the time integration", [&] { return sim.run(schedule); });
 }
@@ -94,7 +96,7 @@ RunEnd run_from_ics(const params::ParamSet& params, Domain& domain) {
   std::optional<Simulation> sim;
   guarded("the preparation of the initial state",
           [&] { sim.emplace(setup, std::move(ic), domain); });
-  return evolve(*sim, setup, domain);
+  return evolve(*sim, params, setup, domain);
 }
 
 // On the set's rank count each rank reads its own file (its particles, ghosts and domain
@@ -128,7 +130,7 @@ RunEnd run_from_restart(const params::ParamSet& params, Domain& domain) {
                params.text("KernelType"));
   std::optional<Simulation> sim;
   guarded("the restoring of the restart set", [&] { sim.emplace(setup, std::move(set), domain); });
-  return evolve(*sim, setup, domain);
+  return evolve(*sim, params, setup, domain);
 }
 
 }  // namespace

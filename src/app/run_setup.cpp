@@ -8,6 +8,7 @@
 #include "psph/app/driving_config_from_params.hpp"
 #include "psph/app/gravity_config_from_params.hpp"
 #include "psph/app/hydro_config_from_params.hpp"
+#include "psph/app/restart_keys.hpp"
 #include "psph/core/error.hpp"
 
 namespace psph {
@@ -38,6 +39,33 @@ int power_spectrum_grid(const params::ParamSet& params, const Box& box) {
   return n;
 }
 
+// InjectionEnergy, InjectionParticles, InjectionShape; InjectionCentre or the box centre.
+Injection injection(const params::ParamSet& params, const Box& box) {
+  Injection inj;
+  inj.energy = params.real("InjectionEnergy");
+  inj.count = static_cast<std::size_t>(params.integer("InjectionParticles"));
+  inj.shape = params.choice("InjectionShape", injection_shape_choices);
+  for (int a = 0; a < 3; ++a) inj.centre[a] = 0.5 * box.size[a];
+  if (params.has("InjectionCentre")) {
+    const std::vector<double> c = params.reals("InjectionCentre");
+    for (int a = 0; a < 3; ++a) inj.centre[a] = c[c.size() == 1 ? 0 : a];
+  }
+  return inj;
+}
+
+// ICs that give entropy A cannot start a formulation that evolves u (an isothermal gas sets
+// A = c_s^2 whatever the ICs hold).
+void check_ic_thermal(const params::ParamSet& params, const HydroConfig& hydro,
+                      ThermalVariable ic_thermal) {
+  if (hydro.eos == EquationOfState::isothermal || ic_thermal != ThermalVariable::entropy ||
+      evolved_variable(hydro.formulation) == ThermalVariable::entropy)
+    return;
+  throw InputError(fmt::format("{}: SphFormulation: {} evolves u, but the ICs give entropy A; "
+                               "give InternalEnergy (u) in the IC file",
+                               params.key_location("SphFormulation"),
+                               formulation_name(hydro.formulation)));
+}
+
 }  // namespace
 
 Box resolve_box(const params::ParamSet& params, const InitialConditions& ic) {
@@ -59,27 +87,33 @@ Box resolve_box(const params::ParamSet& params, const InitialConditions& ic) {
 }
 
 RunSetup make_run_setup(const params::ParamSet& params, const InitialConditions& ic) {
-  return make_run_setup(params, resolve_box(params, ic));
+  RunSetup s = make_run_setup(params, resolve_box(params, ic));
+  check_ic_thermal(params, s.hydro, ic.thermal);
+  return s;
 }
 
 RunSetup make_run_setup(const params::ParamSet& params, const Box& box) {
   RunSetup s{};
-  s.params = &params;
+  s.param_file = params.source();
+  s.physics_keys = physics_keys_text(params);
   s.units = Units{params.real("UnitLength_in_cm"), params.real("UnitMass_in_g"),
                   params.real("UnitVelocity_in_cm_per_s")};
   s.box = box;
   s.hydro = hydro_config_from_params(params);
+  s.injection = injection(params, box);
   s.driving = driving_config_from_params(params, box);
   s.gravity = gravity_config_from_params(params, s.units);
   s.output_dir = params.text("OutputDir");
   s.snapshot_base = params.text("SnapshotFileBase");
+  s.snapshot_format = params.choice("SnapshotFormat", snapshot_format_choices);
+  s.files_per_snapshot = static_cast<int>(params.integer("NumFilesPerSnapshot"));
+  s.parameters = params.used();
   s.time_begin = params.real("TimeBegin");
   s.time_max = params.real("TimeMax");
   s.time_between_snapshots = params.real("TimeBetSnapshot");
-  s.max_dt = params.has("MaxSizeTimestep") ? params.real("MaxSizeTimestep")
-                                            : std::max(s.time_max - s.time_begin,
-                                                       std::numeric_limits<double>::min());
-  s.min_dt = params.real("MinSizeTimestep");
+  const double span = std::max(s.time_max - s.time_begin, std::numeric_limits<double>::min());
+  const double max_dt = params.has("MaxSizeTimestep") ? params.real("MaxSizeTimestep") : span;
+  s.timestep = timestep_config_from_params(params, max_dt, params.real("MinSizeTimestep"));
   s.output_accelerations = params.flag("OutputAccelerations");
   s.power_spectrum_grid = power_spectrum_grid(params, box);
   return s;

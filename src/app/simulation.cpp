@@ -11,7 +11,6 @@
 
 #include "psph/analysis/spectra_output.hpp"
 #include "psph/app/state_check.hpp"
-#include "psph/core/error.hpp"
 #include "psph/hydro/energy_injection.hpp"
 #include "psph/hydro/leapfrog.hpp"
 #include "psph/hydro/thermal_state.hpp"
@@ -50,8 +49,7 @@ Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t t
                        Domain& domain)
     : setup_(setup), domain_(domain),
       p_(std::move(particles)),
-      stepper_(timestep_config_from_params(*setup.params, setup.max_dt, setup.min_dt), setup.hydro,
-               setup.box, p_.size(), domain),
+      stepper_(setup.timestep, setup.hydro, setup.box, p_.size(), domain),
       hydro_(make_hydro_solver(setup.hydro)),
       total_particles_(total) {
   if (setup.driving.on()) driving_.emplace(setup.driving, setup.box, setup.time_begin);
@@ -251,12 +249,7 @@ void Simulation::initialize_thermal(ThermalVariable ic_thermal) {
                              domain_.owned());
   } else if (ic_thermal == ThermalVariable::entropy && evolved == ThermalVariable::entropy) {
     p_.thermal_pred = p_.entropy;
-  } else if (ic_thermal == ThermalVariable::entropy) {
-    throw InputError(fmt::format("{}: SphFormulation: {} evolves u, but the ICs give entropy A; "
-                                 "give InternalEnergy (u) in the IC file",
-                                 setup_.params->key_location("SphFormulation"),
-                                 formulation_name(setup_.hydro.formulation)));
-  } else {
+  } else {  // u from the ICs (make_run_setup refused entropy ICs for a formulation evolving u)
     domain_.collectively([&] { require_positive_internal_energy(p_, domain_.owned()); });
     initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(owned_all(), false); }, domain_,
                              domain_.owned());
@@ -265,17 +258,8 @@ void Simulation::initialize_thermal(ThermalVariable ic_thermal) {
 
 // InjectionEnergy into the InjectionParticles nearest InjectionCentre (hydro/energy_injection.hpp).
 void Simulation::inject_energy() {
-  const params::ParamSet& params = *setup_.params;
-  Injection inj;
-  inj.energy = params.real("InjectionEnergy");
+  const Injection& inj = setup_.injection;
   if (inj.energy == 0.0) return;
-  inj.count = static_cast<std::size_t>(params.integer("InjectionParticles"));
-  inj.shape = parse_injection_shape(params.text("InjectionShape"));
-  for (int a = 0; a < 3; ++a) inj.centre[a] = 0.5 * setup_.box.size[a];
-  if (params.has("InjectionCentre")) {
-    const std::vector<double> c = params.reals("InjectionCentre");
-    for (int a = 0; a < 3; ++a) inj.centre[a] = c[c.size() == 1 ? 0 : a];
-  }
   density_phase(owned_all(), false);  // the fields of the state before the injection
   const InjectionResult r = psph::inject_energy(
       p_, setup_.hydro, setup_.box, inj, [&] { density_phase(owned_all(), false); }, domain_,
@@ -283,8 +267,9 @@ void Simulation::inject_energy() {
   if (domain_.is_root())
     fmt::print("energy injection: {:.9g} into {} particles ({}) around ({:.6g}, {:.6g}, {:.6g}): "
                "entropy scale {:.9g}, relative energy error {:.3e} after {} density updates\n",
-               inj.energy, inj.count, params.text("InjectionShape"), inj.centre[0], inj.centre[1],
-               inj.centre[2], r.lambda, r.relative_error, r.density_updates);
+               inj.energy, inj.count, choice_name(injection_shape_choices, inj.shape),
+               inj.centre[0], inj.centre[1], inj.centre[2], r.lambda, r.relative_error,
+               r.density_updates);
 }
 
 // Density of the active particles and their neighbours (the active ghosts' owned neighbours
@@ -355,7 +340,7 @@ void Simulation::write_snapshot() {
   timers_.time("snapshot", [&] {
     update_thermal_bookkeeping(p_, setup_.hydro);
     SnapshotInfo info;
-    info.format = parse_snapshot_format(setup_.params->text("SnapshotFormat"));
+    info.format = setup_.snapshot_format;
     info.time = time_;
     info.box = setup_.box;
     info.units = setup_.units;
@@ -363,13 +348,13 @@ void Simulation::write_snapshot() {
     info.formulation = std::string(formulation_name(setup_.hydro.formulation));
     info.kernel = std::string(kernel_name(setup_.hydro.kernel));
     info.num_ngb = setup_.hydro.num_ngb;
-    info.parameters = setup_.params->used();
+    info.parameters = setup_.parameters;
     info.evolved = evolved_variable(setup_.hydro.formulation);
     info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
     info.write_potential = gravity_.has_value();
     domain_.collectively([&] {
       psph::write_snapshot(setup_.output_dir / name, p_, domain_.owned(), info, domain_.comm(),
-                           static_cast<int>(setup_.params->integer("NumFilesPerSnapshot")));
+                           setup_.files_per_snapshot);
     });
   });
   if (setup_.power_spectrum_grid > 0)

@@ -179,13 +179,6 @@ void heated_here(const Nearest& n, InjectionResult& result, std::vector<std::siz
 
 }  // namespace
 
-InjectionShape parse_injection_shape(std::string_view name) {
-  if (name == "tophat") return InjectionShape::tophat;
-  if (name == "kernel") return InjectionShape::kernel;
-  throw std::invalid_argument(
-      fmt::format("unknown InjectionShape '{}' (valid: tophat, kernel)", name));
-}
-
 InjectionResult inject_energy(Particles& p, const HydroConfig& cfg, const Box& box,
                               const Injection& inj, const std::function<void()>& update_density,
                               const Reductions& reductions, std::size_t owned) {

@@ -2,11 +2,32 @@
 // (or add a group and list it in registry()); docs/parameters.md and --print-params follow.
 #include "psph/params/registry.hpp"
 
+#include <fmt/format.h>
+
+#include "psph/gravity/opening_criterion.hpp"
+#include "psph/hydro/hydro_config.hpp"
+#include "psph/hydro/injection_shape.hpp"
 #include "psph/io/snapshot_format.hpp"
 #include "psph/kernels/kernel.hpp"
 
 namespace psph::params {
 namespace {
+
+// A choice key's default: the name of `value` in the enum's table of names.
+template <class E, std::size_t N>
+Presence default_choice(const ChoiceTable<E, N>& table, E value) {
+  return default_value(std::string(choice_name(table, value)));
+}
+
+// An integer key that is an enum's code: its default and range from the enum's values.
+template <class E>
+double code(E value) {
+  return static_cast<double>(value);
+}
+template <class E>
+Presence default_code(E value) {
+  return default_value(fmt::format("{}", static_cast<int>(value)));
+}
 
 void append_run_control(std::vector<Spec>& t) {
   t.push_back({.name = "InitCondFile", .type = Type::string, .unit = "path", .presence = required(),
@@ -57,18 +78,22 @@ void append_box_and_units(std::vector<Spec>& t) {
 
 void append_sph(std::vector<Spec>& t) {
   t.push_back({.name = "SphFormulation", .type = Type::choice, .unit = "",
-               .presence = default_value("pressure-entropy"),
-               .choices = {"density-entropy", "pressure-energy", "pressure-entropy", "morris96"},
+               .presence =
+                   default_choice(sph_formulation_choices, SphFormulation::pressure_entropy),
+               .choices = choice_names(sph_formulation_choices),
                .doc = "Equations of motion: Hopkins (2012) eq. 14, 18 or 21, or the "
                       "non-conservative Morris (1996) form."});
   t.push_back({.name = "SmoothingLengthWeight", .type = Type::choice, .unit = "",
-               .presence = default_value("number"), .choices = {"number", "same"},
+               .presence = default_choice(smoothing_length_weight_choices,
+                                          SmoothingLengthWeight::number),
+               .choices = choice_names(smoothing_length_weight_choices),
                .doc = "xtilde of the h constraint (Hopkins 2012 eq. 3): number = 1, same = x of "
                       "the formulation."});
   t.push_back({.name = "GradHTerms", .type = Type::flag, .unit = "", .presence = default_value("1"),
                .doc = "1: include the grad-h factors f_ij (Hopkins 2012 eq. 12); 0: f_ij = 1."});
   t.push_back({.name = "KernelType", .type = Type::choice, .unit = "",
-               .presence = default_value("cubic-spline"), .choices = kernel_names(),
+               .presence = default_value(std::string(kernel_name(KernelType::cubic_spline))),
+               .choices = kernel_names(),
                .doc = "SPH kernel, with compact support radius h."});
   t.push_back({.name = "DesNumNgb", .type = Type::real, .unit = "",
                .presence = optional("the kernel's own neighbour number"), .min = above(0.0),
@@ -83,7 +108,8 @@ void append_sph(std::vector<Spec>& t) {
                .doc = "Adiabatic index gamma of the ideal-gas equation of state (EquationOfState "
                       "adiabatic; not allowed with isothermal gas)."});
   t.push_back({.name = "EquationOfState", .type = Type::choice, .unit = "",
-               .presence = default_value("adiabatic"), .choices = {"adiabatic", "isothermal"},
+               .presence = default_choice(equation_of_state_choices, EquationOfState::adiabatic),
+               .choices = choice_names(equation_of_state_choices),
                .doc = "adiabatic: ideal gas P = (gamma - 1) rho u, thermal energy evolved; "
                       "isothermal: P = c_s^2 rho, no thermal evolution, viscous heating removed "
                       "(conservation.txt E_out); density-entropy, pressure-entropy or morris96."});
@@ -94,8 +120,9 @@ void append_sph(std::vector<Spec>& t) {
 
 void append_viscosity(std::vector<Spec>& t) {
   t.push_back({.name = "ArtViscScheme", .type = Type::choice, .unit = "",
-               .presence = default_value("morris-monaghan"),
-               .choices = {"morris-monaghan", "cullen-dehnen", "constant"},
+               .presence = default_choice(viscosity_scheme_choices,
+                                          ViscosityScheme::morris_monaghan),
+               .choices = choice_names(viscosity_scheme_choices),
                .doc = "Artificial viscosity: per-particle time-dependent alpha with the source "
                       "max(-div v, 0) (Morris & Monaghan 1997) or the shock indicator d(div v)/dt "
                       "(Cullen & Dehnen 2010), or a constant alpha."});
@@ -116,7 +143,8 @@ void append_viscosity(std::vector<Spec>& t) {
                .doc = "1: the Balsara (1989) shear limiter: on each pair's alpha (morris-monaghan, "
                       "constant) or in the shock indicator's source (cullen-dehnen)."});
   t.push_back({.name = "ArtCondScheme", .type = Type::choice, .unit = "",
-               .presence = default_value("none"), .choices = {"none", "price08"},
+               .presence = default_choice(conduction_scheme_choices, ConductionScheme::none),
+               .choices = choice_names(conduction_scheme_choices),
                .doc = "Artificial thermal conduction: none, or Price (2008) with the signal "
                       "velocity sqrt(abs(P_i - P_j) / rho_ij): it diffuses u wherever "
                       "neighbours' pressures differ (contacts, but also rarefactions and "
@@ -132,7 +160,8 @@ void append_output(std::vector<Spec>& t) {
                .doc = "1: also write the accelerations (hydro, plus gravity and driving when "
                       "on) into snapshots."});
   t.push_back({.name = "SnapshotFormat", .type = Type::choice, .unit = "",
-               .presence = default_value("gadget"), .choices = snapshot_format_names(),
+               .presence = default_choice(snapshot_format_choices, SnapshotFormat::gadget),
+               .choices = choice_names(snapshot_format_choices),
                .doc = "Snapshot layout: gadget (yt gadget_hdf5, pynbody) or swift (yt swift, "
                       "pynbody, swiftsimio); see docs/snapshot-format.md."});
   t.push_back({.name = "NumFilesPerSnapshot", .type = Type::integer, .unit = "",
@@ -189,7 +218,8 @@ void append_injection(std::vector<Spec>& t) {
                .presence = default_value("64"), .min = at_least(1.0),
                .doc = "Number of particles nearest InjectionCentre that share InjectionEnergy."});
   t.push_back({.name = "InjectionShape", .type = Type::choice, .unit = "",
-               .presence = default_value("tophat"), .choices = {"tophat", "kernel"},
+               .presence = default_choice(injection_shape_choices, InjectionShape::tophat),
+               .choices = choice_names(injection_shape_choices),
                .doc = "Shares of the energy: equal (tophat) or by the kernel weight W(r, H), H "
                       "the distance of the first particle beyond them (kernel)."});
 }
@@ -250,7 +280,9 @@ void append_gravity(std::vector<Spec>& t) {
                .doc = "G in internal units; 0: from the unit system, G_cgs UnitMass_in_g / "
                       "(UnitLength_in_cm UnitVelocity_in_cm_per_s^2) (as GADGET)."});
   t.push_back({.name = "TypeOfOpeningCriterion", .type = Type::integer, .unit = "",
-               .presence = default_value("1"), .min = at_least(0.0), .max = at_most(1.0),
+               .presence = default_code(gravity::OpeningCriterion::relative),
+               .min = at_least(code(gravity::OpeningCriterion::geometric)),
+               .max = at_most(code(gravity::OpeningCriterion::relative)),
                .doc = "Tree opening: 0 geometric (Barnes & Hut, ErrTolTheta), 1 GADGET-2's "
                       "relative criterion (ErrTolForceAcc; ErrTolTheta for the first force)."});
   t.push_back({.name = "ErrTolTheta", .type = Type::real, .unit = "",

@@ -37,11 +37,13 @@ def spoil(case, f):
         f["Coordinates"][9, 0] = 1.25
     elif case == "duplicate_id":
         f["ParticleIDs"][11] = f["ParticleIDs"][3]
+    elif case == "entropy":  # valid, but no start for a formulation that evolves u
+        f["Entropy"] = f.pop("InternalEnergy")
     return f
 
 
 CASES = ["good", "missing_masses", "short_velocities", "nan_coordinate", "zero_mass",
-         "outside_box", "duplicate_id"]
+         "outside_box", "duplicate_id", "entropy"]
 
 
 def write(path, fields):

@@ -35,5 +35,20 @@ run_case duplicate_id "ID 4"
 run_case not_hdf5 HDF5
 run_case no_such_file "no_such_file"
 
+# Entropy ICs are refused, naming the parameter, by a formulation that evolves u.
+dir="$work/run_entropy"
+mkdir -p "$dir"
+printf 'InitCondFile %s\nOutputDir %s\nTimeMax 0\nSphFormulation pressure-energy\n' \
+  "$work/entropy" "$dir/out" >"$dir/run.param"
+"$psph" "$dir/run.param" >"$dir/stdout" 2>"$dir/stderr" </dev/null
+status=$?
+mapfile -t lines <"$dir/stderr"
+if [ "$status" -ne 2 ] || [ "${#lines[@]}" -ne 1 ] || [ -e "$dir/out" ] ||
+  [[ "${lines[0]-}" != "psph: error: $dir/run.param:4: SphFormulation: pressure-energy evolves u"* ]]; then
+  echo "FAIL [entropy]: status $status, OutputDir $([ -e "$dir/out" ] && echo created || echo absent)"
+  sed 's/^/    /' "$dir/stderr"
+  failures=$((failures + 1))
+fi
+
 if [ $failures -gt 0 ]; then echo "$failures bad-IC case(s) failed"; exit 1; fi
 echo "all bad-IC cases rejected correctly"

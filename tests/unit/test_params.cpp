@@ -12,6 +12,9 @@
 
 #include "psph/core/error.hpp"
 #include "psph/core/units.hpp"
+#include "psph/hydro/hydro_config.hpp"
+#include "psph/hydro/injection_shape.hpp"
+#include "psph/io/snapshot_format.hpp"
 #include "psph/kernels/kernel.hpp"
 #include "psph/params/cross_checks.hpp"
 #include "psph/params/docs.hpp"
@@ -81,6 +84,27 @@ TEST(Registry, EveryDefaultParsesAndIsInRange) {
 
 TEST(Registry, KernelChoicesAreTheKernelModulesNames) {
   EXPECT_EQ(find_spec("KernelType")->choices, kernel_names());
+}
+
+// Every name of an enum's table is a valid value of its key and reads back as that enum value.
+template <class E, std::size_t N>
+void expect_choice_key_reads(const std::string& key, const ChoiceTable<E, N>& table) {
+  EXPECT_EQ(find_spec(key)->choices, choice_names(table)) << key;
+  for (const NamedChoice<E>& c : table)
+    EXPECT_EQ(parse(kRequired + key + " " + std::string(c.name) + "\n").choice(key, table), c.value)
+        << key << " " << c.name;
+}
+
+TEST(Registry, ChoiceKeysReadTheNamesBesideTheirEnums) {
+  expect_choice_key_reads("SphFormulation", sph_formulation_choices);
+  expect_choice_key_reads("SmoothingLengthWeight", smoothing_length_weight_choices);
+  expect_choice_key_reads("EquationOfState", equation_of_state_choices);
+  expect_choice_key_reads("ArtViscScheme", viscosity_scheme_choices);
+  expect_choice_key_reads("ArtCondScheme", conduction_scheme_choices);
+  expect_choice_key_reads("InjectionShape", injection_shape_choices);
+  expect_choice_key_reads("SnapshotFormat", snapshot_format_choices);
+  EXPECT_THROW(parse_choice(sph_formulation_choices, "sph", "SphFormulation"),
+               std::invalid_argument);
 }
 
 TEST(Registry, UnitDefaultsAreTheCoreUnitsExactly) {

@@ -235,10 +235,14 @@ TEST_F(SwiftSnapshot, FaultAtAnyStepLeavesNoFile) {
 TEST(SnapshotFormatParameter, RegistryChoicesAreTheFormatsAndDefaultIsGadget) {
   const params::Spec* spec = params::find_spec("SnapshotFormat");
   ASSERT_NE(spec, nullptr);
-  EXPECT_EQ(spec->choices, snapshot_format_names());
+  EXPECT_EQ(spec->choices, choice_names(snapshot_format_choices));
   EXPECT_EQ(spec->presence.text, "gadget");
   for (const std::string& name : spec->choices)
-    EXPECT_EQ(snapshot_format_name(parse_snapshot_format(name)), name);
-  EXPECT_EQ(parse_snapshot_format("swift"), SnapshotFormat::swift);
-  EXPECT_THROW(parse_snapshot_format("SWIFT"), std::invalid_argument);
+    EXPECT_EQ(choice_name(snapshot_format_choices,
+                          parse_choice(snapshot_format_choices, name, "SnapshotFormat")),
+              name);
+  EXPECT_EQ(parse_choice(snapshot_format_choices, "swift", "SnapshotFormat"),
+            SnapshotFormat::swift);
+  EXPECT_THROW(parse_choice(snapshot_format_choices, "SWIFT", "SnapshotFormat"),
+               std::invalid_argument);
 }

@@ -1,30 +1,41 @@
 #pragma once
-// Everything a run needs from its parameter file and IC header, validated before any work.
+// Everything a run needs from its parameter file and IC header, validated before any work: the
+// Simulation reads its options here, never from the parameter set.
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "psph/core/box.hpp"
 #include "psph/core/units.hpp"
 #include "psph/gravity/gravity_config.hpp"
+#include "psph/hydro/energy_injection.hpp"
 #include "psph/hydro/hydro_config.hpp"
 #include "psph/io/initial_conditions.hpp"
+#include "psph/io/snapshot_format.hpp"
 #include "psph/params/param_set.hpp"
+#include "psph/timestep/timestep_config.hpp"
 #include "psph/turbulence/driving_config.hpp"
 
 namespace psph {
 
 struct RunSetup {
-  const params::ParamSet* params;  // the file's values, echoed into every snapshot
+  std::string param_file;   // the parameter file as given (psph -r <param_file> continues)
+  std::string physics_keys;  // the keys a continued run must not change (restart_keys.hpp)
   Units units;
   Box box;
   HydroConfig hydro;
+  TimestepConfig timestep;
+  Injection injection;  // Injection*: energy 0 for none
   DrivingConfig driving;  // TurbDrive*
   gravity::GravityConfig gravity;  // SelfGravity and its settings
   std::filesystem::path output_dir;
   std::string snapshot_base;   // SnapshotFileBase
+  SnapshotFormat snapshot_format;
+  int files_per_snapshot;  // NumFilesPerSnapshot
+  std::vector<std::pair<std::string, std::string>> parameters;  // echoed into every snapshot
   double time_begin, time_max;
   double time_between_snapshots;  // 0: snapshots only at TimeBegin and TimeMax
-  double max_dt, min_dt;
   bool output_accelerations;
   int power_spectrum_grid;  // PowerSpectrumGrid: N of the N^3 spectra grid, 0: no spectra
 };
@@ -33,6 +44,8 @@ struct RunSetup {
 // header; throws InputError if neither gives one for a periodic run.
 Box resolve_box(const params::ParamSet& params, const InitialConditions& ic);
 
+// From initial conditions: also throws InputError if their thermal variable cannot start the
+// formulation (entropy A for one that evolves u).
 RunSetup make_run_setup(const params::ParamSet& params, const InitialConditions& ic);
 // The same with a known box (a run continued from a restart set, which records it).
 RunSetup make_run_setup(const params::ParamSet& params, const Box& box);

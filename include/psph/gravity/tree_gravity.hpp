@@ -8,10 +8,9 @@
 
 #include "psph/core/particles.hpp"
 #include "psph/gravity/gravity_tree.hpp"
+#include "psph/gravity/opening_criterion.hpp"
 
 namespace psph::gravity {
-
-enum class OpeningCriterion { geometric, relative };
 
 struct GravityOptions {
   double g = 1.0;  // gravitational constant in internal units (gravitational_constant)

@@ -20,12 +20,9 @@
 #include "psph/core/particles.hpp"
 #include "psph/core/reductions.hpp"
 #include "psph/hydro/hydro_config.hpp"
+#include "psph/hydro/injection_shape.hpp"
 
 namespace psph {
-
-enum class InjectionShape { tophat, kernel };
-
-InjectionShape parse_injection_shape(std::string_view name);  // "tophat", "kernel"
 
 struct Injection {
   std::array<double, 3> centre{};

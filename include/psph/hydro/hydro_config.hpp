@@ -1,8 +1,9 @@
 #pragma once
-// Run-time choices of the SPH hydrodynamics (Hopkins 2012, §2-3). The lead fills this from the
-// parameter file; the names accepted by the parse_* functions are the parameter-file values.
+// Run-time choices of the SPH hydrodynamics (Hopkins 2012, §2-3). The run setup fills this from
+// the parameter file; each enum's *_choices table holds its parameter-file names.
 #include <string_view>
 
+#include "psph/core/named_choice.hpp"
 #include "psph/core/thermal_variable.hpp"
 #include "psph/hydro/gas_law.hpp"
 #include "psph/kernels/kernel.hpp"
@@ -16,18 +17,37 @@ enum class SphFormulation {
   pressure_entropy,  // x = m A^(1/gamma), evolves A (eq. 19-22)
   morris96,          // x = m, evolves A, non-conservative (P_j - P_i)/(rho_i rho_j) gradient
 };
+inline constexpr ChoiceTable<SphFormulation, 4> sph_formulation_choices{{
+    {"density-entropy", SphFormulation::density_entropy},
+    {"pressure-energy", SphFormulation::pressure_energy},
+    {"pressure-entropy", SphFormulation::pressure_entropy},
+    {"morris96", SphFormulation::morris96},
+}};
 
 // xtilde of the smoothing-length constraint (SmoothingLengthWeight): "same" = x, "number" = 1.
 enum class SmoothingLengthWeight { same, number };
+inline constexpr ChoiceTable<SmoothingLengthWeight, 2> smoothing_length_weight_choices{{
+    {"number", SmoothingLengthWeight::number},
+    {"same", SmoothingLengthWeight::same},
+}};
 
 // EquationOfState: ideal gas P = (gamma - 1) rho u with its thermal energy evolved, or isothermal
 // gas P = c_s^2 rho with no thermal evolution (gas_law.hpp).
 enum class EquationOfState { adiabatic, isothermal };
+inline constexpr ChoiceTable<EquationOfState, 2> equation_of_state_choices{{
+    {"adiabatic", EquationOfState::adiabatic},
+    {"isothermal", EquationOfState::isothermal},
+}};
 
 // ArtViscScheme: per-particle alpha with the source max(-div v, 0) (Morris & Monaghan 1997) or
 // with the shock indicator d(div v)/dt (Cullen & Dehnen 2010, viscosity_switch.hpp), or
 // constant alpha (GADGET-2).
 enum class ViscosityScheme { morris_monaghan, cullen_dehnen, constant };
+inline constexpr ChoiceTable<ViscosityScheme, 3> viscosity_scheme_choices{{
+    {"morris-monaghan", ViscosityScheme::morris_monaghan},
+    {"cullen-dehnen", ViscosityScheme::cullen_dehnen},
+    {"constant", ViscosityScheme::constant},
+}};
 
 struct ViscosityConfig {
   ViscosityScheme scheme = ViscosityScheme::morris_monaghan;
@@ -42,6 +62,10 @@ struct ViscosityConfig {
 // ArtCondScheme: artificial thermal conduction, off or after Price (2008, J. Comput. Phys. 227,
 // 10040; pair_terms.hpp), which smooths u across contact discontinuities.
 enum class ConductionScheme { none, price08 };
+inline constexpr ChoiceTable<ConductionScheme, 2> conduction_scheme_choices{{
+    {"none", ConductionScheme::none},
+    {"price08", ConductionScheme::price08},
+}};
 
 struct ConductionConfig {
   ConductionScheme scheme = ConductionScheme::none;
@@ -78,12 +102,9 @@ ThermalVariable evolved_variable(SphFormulation f);
 // price08 conduction (no thermal energy to conduct) or with IsothermalSoundSpeed <= 0.
 void check_equation_of_state(const HydroConfig& cfg);
 
-// Parameter-file names <-> enums; parse_* throw std::invalid_argument naming the bad value.
-SphFormulation parse_sph_formulation(std::string_view name);
-SmoothingLengthWeight parse_smoothing_length_weight(std::string_view name);
-ViscosityScheme parse_viscosity_scheme(std::string_view name);
-ConductionScheme parse_conduction_scheme(std::string_view name);
-EquationOfState parse_equation_of_state(std::string_view name);
-std::string_view formulation_name(SphFormulation f);
+// The SphFormulation value of f, e.g. "pressure-entropy".
+inline std::string_view formulation_name(SphFormulation f) {
+  return choice_name(sph_formulation_choices, f);
+}
 
 }  // namespace psph

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "psph/core/named_choice.hpp"
 #include "psph/params/spec.hpp"
 
 namespace psph::params {
@@ -34,6 +35,11 @@ class ParamSet {
   bool flag(std::string_view key) const;
   const std::string& text(std::string_view key) const;    // string and choice keys
   std::vector<double> reals(std::string_view key) const;  // real_list keys (1 or 3 values)
+  // A choice key's value as the enum of the table its registry choices were listed from.
+  template <class E, std::size_t N>
+  E choice(std::string_view key, const ChoiceTable<E, N>& table) const {
+    return parse_choice(table, text(key), key);
+  }
 
   bool has(std::string_view key) const;    // given in the file or has a default
   bool given(std::string_view key) const;  // written in the file
