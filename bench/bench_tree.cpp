@@ -76,7 +76,7 @@ void BM_AllNeighbours(benchmark::State& state) {
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs)
     for (std::int64_t i = 0; i < n; ++i) {
       const std::array<double, 3> x{sorted.pos[0][i], sorted.pos[1][i], sorted.pos[2][i]};
-      auto count = [&pairs](std::uint32_t, double, double, double, double) { ++pairs; };
+      auto count = [&pairs](std::uint32_t, const Vec3&, double) { ++pairs; };
       if constexpr (Symmetric) {
         tree.for_each_symmetric(x, h0, count);
       } else {

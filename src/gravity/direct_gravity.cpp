@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "psph/core/vec3.hpp"
 #include "psph/gravity/softened_pair.hpp"
 
 namespace psph::gravity {
@@ -21,13 +22,11 @@ GravityResult direct_gravity(const Vec3Field& pos, std::span<const double> mass,
     double ax = 0.0, ay = 0.0, az = 0.0, phi = 0.0;
     for (std::uint32_t j = 0; j < n; ++j) {
       if (j == i) continue;
-      const double dx = pos[0][i] - pos[0][j], dy = pos[1][i] - pos[1][j],
-                   dz = pos[2][i] - pos[2][j];
-      const PairTerm p = softened_pair(g * mass[j], dx * dx + dy * dy + dz * dz,
-                                       std::max(h[i], h[j]));
-      ax -= p.factor * dx;
-      ay -= p.factor * dy;
-      az -= p.factor * dz;
+      const Vec3 d{pos[0][i] - pos[0][j], pos[1][i] - pos[1][j], pos[2][i] - pos[2][j]};
+      const PairTerm p = softened_pair(g * mass[j], dot(d, d), std::max(h[i], h[j]));
+      ax -= p.factor * d.x;
+      ay -= p.factor * d.y;
+      az -= p.factor * d.z;
       phi += p.potential;
     }
     out.acc[0][t] = ax;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "psph/core/vec3.hpp"
 #include "psph/gravity/multipole.hpp"
 #include "psph/gravity/softened_pair.hpp"
 
@@ -50,11 +51,11 @@ void add_leaf(const GravityTree& tree, const GravityNode& node, const Target& t,
   const auto h = tree.supports();
   for (std::uint32_t k = node.begin; k < node.end; ++k) {
     if (k == t.self) continue;
-    const double dx = t.x[0] - pos[0][k], dy = t.x[1] - pos[1][k], dz = t.x[2] - pos[2][k];
-    const PairTerm p = softened_pair(g * mass[k], dx * dx + dy * dy + dz * dz, std::max(t.h, h[k]));
-    f.acc[0] -= p.factor * dx;
-    f.acc[1] -= p.factor * dy;
-    f.acc[2] -= p.factor * dz;
+    const Vec3 d{t.x[0] - pos[0][k], t.x[1] - pos[1][k], t.x[2] - pos[2][k]};
+    const PairTerm p = softened_pair(g * mass[k], dot(d, d), std::max(t.h, h[k]));
+    f.acc[0] -= p.factor * d.x;
+    f.acc[1] -= p.factor * d.y;
+    f.acc[2] -= p.factor * d.z;
     f.potential += p.potential;
   }
   f.particles += node.end - node.begin - (t.self >= node.begin && t.self < node.end ? 1 : 0);

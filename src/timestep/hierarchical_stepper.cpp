@@ -128,7 +128,7 @@ void HierarchicalStepper::mark_neighbours(const Particles& p, const Octree& tree
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = which[k];
     tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                            [&](std::uint32_t j, double, double, double, double) {
+                            [&](std::uint32_t j, const Vec3&, double) {
                               std::atomic_ref<std::uint8_t>(in_set[j]).store(
                                   1, std::memory_order_relaxed);
                             });
@@ -147,7 +147,7 @@ void HierarchicalStepper::mark_near_active(const Particles& p, const Octree& tre
     bool near = active_flag[j] != 0;
     if (!near)
       tree.for_each_symmetric({p.pos[0][j], p.pos[1][j], p.pos[2][j]}, p.h[j],
-                              [&](std::uint32_t k, double, double, double, double) {
+                              [&](std::uint32_t k, const Vec3&, double) {
                                 near = near || active_flag[k] != 0;
                               });
     in_set[j] = near ? 1 : 0;

@@ -73,7 +73,7 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
     if (requested[k] - L <= range.lowest && requested[k] + L >= range.highest) continue;
     int lowest = std::numeric_limits<int>::max() - L;
     tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                            [&](std::uint32_t j, double, double, double, double) {
+                            [&](std::uint32_t j, const Vec3&, double) {
                               if (j == i) return;
                               list.push_back(j);
                               lowest = std::min(lowest, compared[j]);
@@ -95,7 +95,7 @@ void TimestepLimiter::scatter_from_ghosts(const Octree& tree, const Particles& p
     const std::uint32_t i = ghosts.active[k];
     if (gathered[i] + L >= highest_) continue;
     tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                            [&](std::uint32_t j, double, double, double, double) {
+                            [&](std::uint32_t j, const Vec3&, double) {
                               scatter(gathered[i], j);
                             });
   }

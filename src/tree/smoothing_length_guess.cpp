@@ -17,7 +17,7 @@ double enclosing_radius(const Octree& tree, const std::array<double, 3>& x, std:
                         double radius, std::vector<double>& r2) {
   for (;; radius *= std::cbrt(2.0)) {
     r2.clear();
-    tree.for_each_within(x, radius, [&r2](std::uint32_t, double, double, double, double d2) {
+    tree.for_each_within(x, radius, [&r2](std::uint32_t, const Vec3&, double d2) {
       r2.push_back(d2);
     });
     if (r2.size() >= k) break;

@@ -149,8 +149,8 @@ std::vector<Neighbour> brute_symmetric(const ParticleSet& s, const std::array<do
 }
 
 auto collector(std::vector<Neighbour>& out) {
-  return [&out](std::uint32_t j, double dx, double dy, double dz, double r2) {
-    out.push_back({j, dx, dy, dz, r2});
+  return [&out](std::uint32_t j, const Vec3& d, double r2) {
+    out.push_back({j, d.x, d.y, d.z, r2});
   };
 }
 

@@ -65,7 +65,7 @@ void expect_symmetric_queries_exact(const Octree& tree, const Set& s) {
   for (std::size_t i = 0; i < s.h.size(); ++i) {
     const std::array<double, 3> x{s.pos[0][i], s.pos[1][i], s.pos[2][i]};
     std::vector<std::uint32_t> found, expected;
-    tree.for_each_symmetric(x, s.h[i], [&](std::uint32_t j, double, double, double, double) {
+    tree.for_each_symmetric(x, s.h[i], [&](std::uint32_t j, const Vec3&, double) {
       found.push_back(j);
     });
     for (std::size_t j = 0; j < s.h.size(); ++j) {

@@ -91,7 +91,7 @@ TEST(TimestepLimiter, SuddenlyHeatedParticleWakesItsNeighboursWithinOneOfItsStep
   EXPECT_LE(stepper.steps().bin[hot], old_bin - 6);
   std::vector<std::uint32_t> neighbours;
   run.tree().for_each_symmetric({p.pos[0][hot], p.pos[1][hot], p.pos[2][hot]}, p.h[hot],
-                                [&](std::uint32_t j, double, double, double, double) {
+                                [&](std::uint32_t j, const Vec3&, double) {
                                   if (j != hot) neighbours.push_back(j);
                                 });
   ASSERT_GT(neighbours.size(), 20u);

@@ -73,8 +73,8 @@ void gather_candidates(const Octree& tree, const Particles& p, std::uint32_t i, 
     select_within(tree.box(), block, x, radius, c.list);
   } else {
     c.list.clear();
-    tree.for_each_within(x, radius, [&c](std::uint32_t j, double dx, double dy, double dz,
-                                         double r2) { c.list.push(j, dx, dy, dz, r2); });
+    tree.for_each_within(
+        x, radius, [&c](std::uint32_t j, const Vec3& d, double r2) { c.list.push(j, d, r2); });
   }
   const double* const weight = p.weight.data();
   c.finish([weight](std::uint32_t j) { return Form::h_weight::tilde(weight[j]); });

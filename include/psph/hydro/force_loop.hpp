@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "psph/core/particles.hpp"
+#include "psph/core/vec3.hpp"
 #include "psph/hydro/formulation.hpp"
 #include "psph/hydro/pair_terms.hpp"
 #include "psph/hydro/parallel_threshold.hpp"
@@ -75,20 +76,20 @@ ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& c
       .u = gas.specific_energy(p.pressure[i], dV, p.mass[i])};
 }
 
-// What the pair (a = i, b = j) adds to the sums of i: -total dx to the force, to du/dt and the
-// signal velocity; dx = r_i - r_j, r2 = |dx|^2 > 0. alpha_u: the conduction coefficient (read
+// What the pair (a = i, b = j) adds to the sums of i: -total d to the force, to du/dt and the
+// signal velocity; d = r_i - r_j, r2 = |d|^2 > 0. alpha_u: the conduction coefficient (read
 // only with Conduct). Branch-free, so that a loop over the neighbours vectorises.
 struct PairTerms {
   double total, du_adiabatic, du_dissipative, v_sig, heat;
 };
 
 template <class Form, class K, bool Conduct>
-inline PairTerms pair_terms(const ForceInput& a, const ForceInput& b, double dx, double dy,
-                            double dz, double r2, double alpha_u) {
+inline PairTerms pair_terms(const ForceInput& a, const ForceInput& b, const Vec3& d, double r2,
+                            double alpha_u) {
   const double r = std::sqrt(r2), r_inv = 1.0 / r;
   const double dw_a = kernel_dw_dr<K>(r, a.h_inv) * r_inv;
   const double dw_b = kernel_dw_dr<K>(r, b.h_inv) * r_inv;
-  const double vdx = (a.vx - b.vx) * dx + (a.vy - b.vy) * dy + (a.vz - b.vz) * dz;
+  const double vdx = (a.vx - b.vx) * d.x + (a.vy - b.vy) * d.y + (a.vz - b.vz) * d.z;
   const double w = vdx * r_inv;
   const double v_sig = signal_velocity(a.c, b.c, w);
   const double pi = viscosity_pi(viscosity_alpha_ij(a.alpha, b.alpha, a.balsara, b.balsara), v_sig,
@@ -129,10 +130,11 @@ ForceSums particle_sums(const Particles& p, const Octree& tree, const NeighbourB
 #pragma omp simd reduction(+ : fx, fy, fz, du_ad, du_diss, heat) reduction(max : vsig)
   for (std::size_t k = 0; k < n; ++k) {
     const bool apart = r2[k] > 0.0;
-    const PairTerms t = pair_terms<Form, K, Conduct>(a, b[index[k]], dx[k], dy[k], dz[k],
-                                                     apart ? r2[k] : 1.0, alpha_u);
+    const Vec3 d{dx[k], dy[k], dz[k]};
+    const PairTerms t = pair_terms<Form, K, Conduct>(a, b[index[k]], d, apart ? r2[k] : 1.0,
+                                                     alpha_u);
     const double total = apart ? t.total : 0.0;
-    fx -= total * dx[k], fy -= total * dy[k], fz -= total * dz[k];
+    fx -= total * d.x, fy -= total * d.y, fz -= total * d.z;
     du_ad += apart ? t.du_adiabatic : 0.0;
     du_diss += apart ? t.du_dissipative : 0.0;
     heat += apart ? t.heat : 0.0;

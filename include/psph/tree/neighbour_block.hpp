@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "psph/core/box.hpp"
+#include "psph/core/vec3.hpp"
 
 namespace psph {
 
@@ -67,10 +68,10 @@ struct NeighbourList {
     }
     count_ = n;
   }
-  void push(std::uint32_t j, double dx_j, double dy_j, double dz_j, double r2_j) {
+  void push(std::uint32_t j, const Vec3& d, double r2_j) {
     const std::size_t k = count_;
     resize(k + 1);
-    index[k] = j, dx[k] = dx_j, dy[k] = dy_j, dz[k] = dz_j, r2[k] = r2_j;
+    index[k] = j, dx[k] = d.x, dy[k] = d.y, dz[k] = d.z, r2[k] = r2_j;
   }
  private:
   std::size_t count_ = 0;

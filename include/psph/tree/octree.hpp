@@ -10,6 +10,7 @@
 
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
+#include "psph/core/vec3.hpp"
 #include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree_node.hpp"
 
@@ -48,8 +49,8 @@ class Octree {
   // grow as particles of different leaves mix; a build makes it as small as the tree allows.
   double leaf_spread() const;
 
-  // Calls f(j, dx, dy, dz, r2) for every particle j with r2 = |x - x_j|^2 < radius^2,
-  // (dx,dy,dz) = x - x_j under the minimum image; includes j itself when x is its position.
+  // Calls f(j, d, r2) for every particle j with r2 = |d|^2 < radius^2, d (a Vec3) = x - x_j
+  // under the minimum image; includes j itself when x is its position.
   template <class F>
   void for_each_within(const std::array<double, 3>& x, double radius, F&& f) const;
   // Same callback for every j with |x - x_j| < max(h_i, h_j) (the symmetric/force search).
@@ -188,11 +189,10 @@ void Octree::walk(const std::array<double, 3>& x, double margin, NodeLimit2 node
       [&](const OctreeNode& node) { return box_distance2<Wrap>(node, x, margin) >= node_limit2(node); },
       [&](const OctreeNode& node) {
         for (std::uint32_t k = node.begin; k < node.end; ++k) {
-          const double dx = separation<Wrap>(x[0] - px[k], 0);
-          const double dy = separation<Wrap>(x[1] - py[k], 1);
-          const double dz = separation<Wrap>(x[2] - pz[k], 2);
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 < particle_limit2(k)) f(order[k], dx, dy, dz, r2);
+          const Vec3 d{separation<Wrap>(x[0] - px[k], 0), separation<Wrap>(x[1] - py[k], 1),
+                       separation<Wrap>(x[2] - pz[k], 2)};
+          const double r2 = dot(d, d);
+          if (r2 < particle_limit2(k)) f(order[k], d, r2);
         }
       });
 }
