@@ -6,12 +6,9 @@
 #include "psph/hydro/parallel_threshold.hpp"
 
 namespace psph {
-namespace {
 
-// evolve_alpha() with the step of active[k] given by dt_of(k).
-template <class StepOf>
-void evolve_alpha_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of,
-                       const ViscosityConfig& visc) {
+void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
+                  const ViscosityConfig& visc) {
   if (visc.scheme == ViscosityScheme::constant) return;
   // Cullen & Dehnen (2010): decay only, the density loop raises alpha (viscosity_switch.hpp).
   const bool source_term = visc.scheme == ViscosityScheme::morris_monaghan;
@@ -26,20 +23,8 @@ void evolve_alpha_each(Particles& p, std::span<const std::uint32_t> active, Step
     const double rate = inv_tau + source;
     if (!(rate > 0.0)) continue;
     const double equilibrium = (visc.alpha_min * inv_tau + source * visc.alpha) / rate;
-    p.alpha[i] = equilibrium + (p.alpha[i] - equilibrium) * std::exp(-rate * dt_of(k));
+    p.alpha[i] = equilibrium + (p.alpha[i] - equilibrium) * std::exp(-rate * dt[k]);
   }
-}
-
-}  // namespace
-
-void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, double dt,
-                  const ViscosityConfig& visc) {
-  evolve_alpha_each(p, active, [dt](std::int64_t) { return dt; }, visc);
-}
-
-void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
-                  const ViscosityConfig& visc) {
-  evolve_alpha_each(p, active, [dt](std::int64_t k) { return dt[k]; }, visc);
 }
 
 void initialize_alpha(Particles& p, const ViscosityConfig& visc) {

@@ -37,30 +37,19 @@ std::int64_t advance_thermal(std::vector<double>& field, const std::vector<doubl
   return bad;
 }
 
-// kick() with the step of active[k] given by dt_of(k).
-template <class StepOf>
-void kick_each(Particles& p, std::span<const std::uint32_t> active, StepOf dt_of,
-               const EvolvedField& evolved) {
-  const auto n = static_cast<std::int64_t>(active.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
-  for (std::int64_t k = 0; k < n; ++k)
-    for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt_of(k);
-  std::vector<double>& thermal = evolved.of(p);
-  const auto at = [active](std::int64_t k) { return active[k]; };
-  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, dt_of); bad < n)
-    throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt_of(bad));
-}
-
 }  // namespace
-
-void kick(Particles& p, std::span<const std::uint32_t> active, double dt,
-          const EvolvedField& evolved) {
-  kick_each(p, active, [dt](std::int64_t) { return dt; }, evolved);
-}
 
 void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
           const EvolvedField& evolved) {
-  kick_each(p, active, [dt](std::int64_t k) { return dt[k]; }, evolved);
+  const auto n = static_cast<std::int64_t>(active.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+  for (std::int64_t k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt[k];
+  std::vector<double>& thermal = evolved.of(p);
+  const auto at = [active](std::int64_t k) { return active[k]; };
+  const auto step = [dt](std::int64_t k) { return dt[k]; };
+  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, step); bad < n)
+    throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt[bad]);
 }
 
 void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved) {

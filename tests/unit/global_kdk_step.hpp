@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <vector>
 
 #include "psph/core/box.hpp"
 #include "psph/core/particles.hpp"
@@ -33,12 +34,13 @@ template <class ComputeForces>
 void kdk_step(Particles& p, const Box& box, const HydroConfig& cfg,
               std::span<const std::uint32_t> all, double dt, ComputeForces&& compute_forces) {
   const EvolvedField evolved = evolved_field(cfg.formulation);
-  kick(p, all, 0.5 * dt, evolved);
-  evolve_alpha(p, all, 0.5 * dt, cfg.viscosity);
+  const std::vector<double> half(all.size(), 0.5 * dt);
+  kick(p, all, half, evolved);
+  evolve_alpha(p, all, half, cfg.viscosity);
   drift(p, dt, box, evolved);
   compute_forces();
-  kick(p, all, 0.5 * dt, evolved);
-  evolve_alpha(p, all, 0.5 * dt, cfg.viscosity);
+  kick(p, all, half, evolved);
+  evolve_alpha(p, all, half, cfg.viscosity);
   synchronize_predicted(p, all, evolved);
 }
 

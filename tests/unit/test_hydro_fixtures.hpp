@@ -88,6 +88,11 @@ inline std::vector<std::uint32_t> all_indices(const Particles& p) {
   return all;
 }
 
+// The step dt for each of n particles, as kick() and evolve_alpha() take it.
+inline std::vector<double> equal_steps(std::size_t n, double dt) {
+  return std::vector<double>(n, dt);
+}
+
 inline Particles make_gas(std::size_t n) {
   Particles p;
   p.resize(n);

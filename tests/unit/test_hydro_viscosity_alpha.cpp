@@ -32,7 +32,7 @@ TEST(HydroViscosityAlpha, AlphaEvolutionSolvesTheMorrisMonaghanEquation) {
     p.alpha[i] = 0.5, p.div_v[i] = div[i], p.h[i] = 0.1, p.sound_speed[i] = 2.0;
   }
   const double dt = 0.3;  // > tau = 0.25: the update must be stable for any dt
-  evolve_alpha(p, all_indices(p), dt, v);
+  evolve_alpha(p, all_indices(p), equal_steps(p.size(), dt), v);
   for (int i = 0; i < 3; ++i) {
     // RK4 with 1e4 steps has error ~(dt/1e4 / tau)^4 ~ 1e-17: a reference to roundoff.
     const double reference = rk4_alpha(0.5, div[i], 0.1, 2.0, v, dt, 10000);

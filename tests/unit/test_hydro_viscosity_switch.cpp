@@ -139,7 +139,7 @@ TEST(ViscositySwitch, UniformFlowKeepsAlphaAndItDecaysAtTheStatedRate) {
   std::fill(p.alpha.begin(), p.alpha.end(), 1.5);
   auto again = p;  // a second density evaluation must not move alpha either
   const double dt = 0.02;
-  evolve_alpha(p, all_indices(p), dt, cfg.viscosity);
+  evolve_alpha(p, all_indices(p), equal_steps(p.size(), dt), cfg.viscosity);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double tau = cfg.viscosity.decay_factor * p.h[i] / p.sound_speed[i];
     const double expected = 0.05 + (1.5 - 0.05) * std::exp(-dt / tau);

@@ -49,7 +49,7 @@ TEST(TimestepKickDrift, KickNeverMakesTheThermalVariableNonPositive) {
   p.internal_energy = {1.0, 1.0, 1.0};
   p.dthermal_dt = {-1.0, -30.0, 5.0};  // ID 2 would reach -2 over dt = 0.1
   try {
-    kick(p, all_indices(p), 0.1, EnergyVolume::evolved_field);
+    kick(p, all_indices(p), equal_steps(p.size(), 0.1), EnergyVolume::evolved_field);
     FAIL() << "expected a RunError";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("particle ID 2 "), std::string::npos) << e.what();

@@ -12,10 +12,8 @@ namespace psph {
 // Morris & Monaghan (1997):
 //   d alpha/dt = -(alpha - alpha_min) / tau + max(-div v, 0) (alpha_max - alpha),
 // tau = decay_factor h / c (h = kernel support radius), integrated exactly over dt for frozen
-// div v, h, c (unconditionally stable). No-op for the constant scheme.
-void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, double dt,
-                  const ViscosityConfig& visc);
-// The same with a step per particle: dt[k] for active[k].
+// div v, h, c (unconditionally stable), over dt[k] for each active[k]. No-op for the constant
+// scheme.
 void evolve_alpha(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
                   const ViscosityConfig& visc);
 

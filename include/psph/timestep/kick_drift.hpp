@@ -17,11 +17,9 @@
 
 namespace psph {
 
-// v += acc dt and thermal += dthermal_dt dt for the active particles. Throws RunError (naming the
-// particle) if the thermal variable would become <= 0: energy is never changed silently.
-void kick(Particles& p, std::span<const std::uint32_t> active, double dt,
-          const EvolvedField& evolved);
-// The same with a step per particle: dt[k] for active[k] (hierarchical timesteps).
+// v += acc dt[k] and thermal += dthermal_dt dt[k] for each active[k] (hierarchical timesteps:
+// a step per particle). Throws RunError (naming the particle) if the thermal variable would
+// become <= 0: energy is never changed silently.
 void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
           const EvolvedField& evolved);
 
