@@ -205,10 +205,7 @@ void store_density(Particles& p, std::uint32_t i, const DensitySums& s,
   p.y[i] = s.y, p.ytilde[i] = s.ytilde, p.density[i] = s.rho;
   // a_i = [(h/3 ytilde) dy/dh] / [1 + (h/3 ytilde) dytilde/dh] (docs/equations.md), in sum form.
   p.gradh[i] = cfg.grad_h_terms && s.dytilde_q != 0.0 ? s.dy / s.dytilde_q : 0.0;
-  const double rho_bar = Form::rho_bar(p.mass[i], p.weight[i], s.y);
-  const GasLaw gas = cfg.gas();
-  p.pressure[i] = Form::pressure(gas, rho_bar, p.thermal_pred[i]);
-  p.sound_speed[i] = Form::sound_speed(gas, p.pressure[i], rho_bar);
+  Form::set_pressure(p, i, cfg.gas());
   p.div_v[i] = s.div / s.rho;
   p.curl_v[i] = std::hypot(s.curl[0], s.curl[1], s.curl[2]) / s.rho;
 }

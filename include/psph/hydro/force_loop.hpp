@@ -154,7 +154,8 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
   } else {
     // m_i du_i = (dE_th/dA_i) dA_i: viscous and conductive heating into A, conserving energy
     // (formulation.hpp).
-    const HeatingState k{.m = p.mass[i], .x = p.weight[i], .y = p.y[i], .A = p.thermal_pred[i],
+    const HeatingState k{.m = p.mass[i], .x = p.weight[i], .y = p.y[i],
+                         .A = Form::entropy_of(p, i, gas),
                          .a = p.gradh[i], .neighbour_sum = s.heat_sum, .gamma = gas.gamma};
     p.dthermal_dt[i] = s.du_dissipative / Form::energy_per_entropy(k);
   }

@@ -70,6 +70,13 @@ struct FormulationThermodynamics {
   static double entropy(const GasLaw& gas, double pressure, double m, double x, double y) {
     return pressure * std::pow(x / (y * m), gas.gamma);
   }
+  // P_i and c_i of particle i from its x_i, y_i and predicted thermal variable (the density
+  // loop's and the kernel-sum prediction's last step).
+  static void set_pressure(Particles& p, std::size_t i, const GasLaw& gas) {
+    const double rho_bar_i = rho_bar(p.mass[i], p.weight[i], p.y[i]);
+    p.pressure[i] = pressure(gas, rho_bar_i, p.thermal_pred[i]);
+    p.sound_speed[i] = sound_speed(gas, p.pressure[i], rho_bar_i);
+  }
   // A of particle i at the current drift time: its evolved (predicted) A, from which P_i was
   // computed, or for the u formulations the A of its state.
   static double entropy_of(const Particles& p, std::size_t i, const GasLaw& gas) {

@@ -34,9 +34,7 @@ void predict_kernel_sums(Particles& p, std::span<const std::uint32_t> which, dou
     p.ytilde[i] *= compression * (Form::h_weight::tilde(x) / Form::h_weight::tilde(x_old));
     p.density[i] *= compression;
     if constexpr (!Form::h_weight::tracks_x) p.gradh[i] *= ratio;
-    const double rho_bar = Form::rho_bar(p.mass[i], x, p.y[i]);
-    p.pressure[i] = Form::pressure(gas, rho_bar, p.thermal_pred[i]);
-    p.sound_speed[i] = Form::sound_speed(gas, p.pressure[i], rho_bar);
+    Form::set_pressure(p, i, gas);
   }
 }
 
