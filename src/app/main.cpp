@@ -7,6 +7,7 @@
 #include <exception>
 #include <string>
 
+#include "psph/app/openmp_wait_policy.hpp"
 #include "psph/app/run.hpp"
 #include "psph/core/error.hpp"
 #include "psph/params/docs.hpp"
@@ -48,6 +49,7 @@ int run_guarded(const Options& opt, const psph::MpiSession& mpi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  psph::choose_openmp_wait_policy(argv);
   CLI::App app{"psph: Lagrangian SPH (Hopkins 2012) with MPI.\n"
                "Run as: mpirun -np N psph run.param"};
   Options opt;
