@@ -9,10 +9,10 @@
 
 #include "psph/core/error.hpp"
 #include "psph/core/index_range.hpp"
-#include "psph/hydro/parallel_threshold.hpp"
 #include "psph/timestep/kick_drift.hpp"
 #include "psph/timestep/step_kicks.hpp"
 #include "psph/timestep/timestep_criteria.hpp"
+#include "psph/tree/symmetric_neighbourhoods.hpp"
 
 namespace psph {
 
@@ -117,39 +117,33 @@ std::vector<std::uint32_t> HierarchicalStepper::active_ghosts(std::size_t owned)
   return list;
 }
 
-// Marks every particle within max(h_i, h_j) of a particle of `which` (one walk per particle).
+// Marks every particle within max(h_i, h_j) of a particle of `which` (one selection per particle
+// from its leaf's block, symmetric_neighbourhoods.hpp).
 void HierarchicalStepper::mark_neighbours(const Particles& p, const Octree& tree,
                                           std::span<const std::uint32_t> which,
                                           std::vector<std::uint8_t>& in_set) const {
-  const auto n = static_cast<std::int64_t>(which.size());
-#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = which[k];
-    tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                            [&](std::uint32_t j, const Vec3&, double) {
-                              std::atomic_ref<std::uint8_t>(in_set[j]).store(
-                                  1, std::memory_order_relaxed);
-                            });
-  }
+  for_each_symmetric_neighbourhood(tree, p, which, [&](std::uint32_t, const NeighbourList& n) {
+    for (std::size_t m = 0; m < n.size(); ++m)
+      std::atomic_ref<std::uint8_t>(in_set[n.index[m]]).store(1, std::memory_order_relaxed);
+  });
 }
 
 // The same relation seen from the other side: every owned particle that is active (flag) or has
-// an active particle (owned or ghost, flag) within max(h_i, h_j). One walk per inactive particle.
+// an active particle (owned or ghost, flag) within max(h_i, h_j). One search per inactive particle.
 void HierarchicalStepper::mark_near_active(const Particles& p, const Octree& tree,
                                            std::size_t owned,
                                            const std::vector<std::uint8_t>& active_flag,
                                            std::vector<std::uint8_t>& in_set) const {
-  const auto n = static_cast<std::int64_t>(owned);
-#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
-  for (std::int64_t j = 0; j < n; ++j) {
-    bool near = active_flag[j] != 0;
-    if (!near)
-      tree.for_each_symmetric({p.pos[0][j], p.pos[1][j], p.pos[2][j]}, p.h[j],
-                              [&](std::uint32_t k, const Vec3&, double) {
-                                near = near || active_flag[k] != 0;
-                              });
-    in_set[j] = near ? 1 : 0;
+  std::vector<std::uint32_t> inactive;
+  for (std::uint32_t j = 0; j < owned; ++j) {
+    in_set[j] = active_flag[j];
+    if (active_flag[j] == 0) inactive.push_back(j);
   }
+  for_each_symmetric_neighbourhood(tree, p, inactive, [&](std::uint32_t j, const NeighbourList& n) {
+    bool near = false;
+    for (std::size_t m = 0; m < n.size(); ++m) near = near || active_flag[n.index[m]] != 0;
+    in_set[j] = near ? 1 : 0;
+  });
 }
 
 // The pair relation r < max(h_i, h_j) is symmetric and both walks read the same tree, so walking

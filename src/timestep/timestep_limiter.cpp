@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "psph/hydro/parallel_threshold.hpp"
+#include "psph/tree/symmetric_neighbourhoods.hpp"
 
 namespace psph {
 namespace {
@@ -57,29 +58,31 @@ struct Scatter {
 
 // Lowers bins[k] to at most L above the bin of every neighbour of active[k], recording the
 // neighbours for the scatter pass. A particle whose bin is within L of every bin present (so
-// that neither pass can change anything through it) skips its neighbour walk: in a flow with a
+// that neither pass can change anything through it) skips its neighbour search: in a flow with a
 // narrow range of bins (a shock tube) that is every particle.
 void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<const int> compared,
                              std::span<const std::uint32_t> active, int L, std::span<int> bins) {
   const std::vector<int> requested(bins.begin(), bins.end());
   const BinRange range = bin_range(compared);
   highest_ = range.highest;
-  const auto n = static_cast<std::int64_t>(active.size());
-#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = active[k];
-    std::vector<std::uint32_t>& list = neighbours_[k];
-    list.clear();
-    if (requested[k] - L <= range.lowest && requested[k] + L >= range.highest) continue;
-    int lowest = std::numeric_limits<int>::max() - L;
-    tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                            [&](std::uint32_t j, const Vec3&, double) {
-                              if (j == i) return;
-                              list.push_back(j);
-                              lowest = std::min(lowest, compared[j]);
-                            });
-    bins[k] = std::min(requested[k], lowest + L);
+  std::vector<std::uint32_t> searched;
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    neighbours_[k].clear();
+    if (requested[k] - L > range.lowest || requested[k] + L < range.highest)
+      searched.push_back(active[k]);
   }
+  for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
+    const auto k = static_cast<std::size_t>(slot_[i]);
+    std::vector<std::uint32_t>& list = neighbours_[k];
+    int lowest = std::numeric_limits<int>::max() - L;
+    for (std::size_t m = 0; m < n.size(); ++m) {
+      const std::uint32_t j = n.index[m];
+      if (j == i) continue;
+      list.push_back(j);
+      lowest = std::min(lowest, compared[j]);
+    }
+    bins[k] = std::min(requested[k], lowest + L);
+  });
 }
 
 // The active ghosts' part of the scatter pass, over their owned neighbours. A ghost whose
@@ -89,16 +92,12 @@ void TimestepLimiter::scatter_from_ghosts(const Octree& tree, const Particles& p
                                           std::span<const int> gathered, Tick ti, int L,
                                           std::span<int> bins, std::span<Tick> wake) const {
   const Scatter scatter{steps, slot_, gathered, bins, wake, ghosts.owned_of(p.size()), ti, L};
-  const auto n = static_cast<std::int64_t>(ghosts.active.size());
-#pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = ghosts.active[k];
-    if (gathered[i] + L >= highest_) continue;
-    tree.for_each_symmetric({p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i],
-                            [&](std::uint32_t j, const Vec3&, double) {
-                              scatter(gathered[i], j);
-                            });
-  }
+  std::vector<std::uint32_t> searched;
+  for (const std::uint32_t i : ghosts.active)
+    if (gathered[i] + L < highest_) searched.push_back(i);
+  for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
+    for (std::size_t m = 0; m < n.size(); ++m) scatter(gathered[i], n.index[m]);
+  });
 }
 
 std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& p,

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iterator>
 #include <span>
 #include <vector>
 
@@ -19,9 +18,9 @@
 #include "psph/hydro/parallel_threshold.hpp"
 #include "psph/hydro/viscosity_switch.hpp"
 #include "psph/kernels/kernel.hpp"
-#include "psph/tree/leaf_groups.hpp"
 #include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree.hpp"
+#include "psph/tree/symmetric_neighbourhoods.hpp"
 
 namespace psph {
 
@@ -102,14 +101,12 @@ inline PairTerms pair_terms(const ForceInput& a, const ForceInput& b, const Vec3
   return t;
 }
 
-// The sums of particle i over its neighbours in the block of its leaf chunk (complete for h_i <=
-// block.reach): one selection (`list`, scratch), then one vectorised pass over the pairs; the
-// pair with itself (r = 0) is a masked lane.
+// The sums of particle i over its neighbours (`list`: every j with r_ij < max(h_i, h_j), i
+// itself included): one vectorised pass over the pairs; the pair with itself (r = 0) is a masked
+// lane.
 template <class Form, class K, bool Conduct>
-ForceSums particle_sums(const Particles& p, const Octree& tree, const NeighbourBlock& block,
-                        std::span<const ForceInput> in, std::uint32_t i, double alpha_u,
-                        NeighbourList& list) {
-  select_symmetric(tree.box(), block, {p.pos[0][i], p.pos[1][i], p.pos[2][i]}, p.h[i], list);
+ForceSums particle_sums(std::span<const ForceInput> in, std::uint32_t i, double alpha_u,
+                        const NeighbourList& list) {
   const ForceInput& a = in[i];
   const ForceInput* const b = in.data();
   const std::uint32_t* const index = list.index.data();
@@ -161,31 +158,17 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
   }
 }
 
-// OpenMP over the leaves that hold active particles: one symmetric gather per leaf, out to the
-// largest h of its active particles, narrowed per chunk (leaf_groups.hpp).
+// Each active particle's sums over its symmetric neighbourhood (symmetric_neighbourhoods.hpp:
+// OpenMP over the leaves that hold active particles, one gather per leaf out to the largest h of
+// its active particles, narrowed per chunk).
 template <class Form, class K, bool Conduct>
 void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
                     std::span<const std::uint32_t> active, std::span<const ForceInput> inputs) {
   const double alpha_u = cfg.conduction.alpha;
   const GasLaw gas = cfg.gas();
-  const LeafGroups groups = group_by_leaf(tree, active);
-  const auto n = static_cast<std::int64_t>(groups.size());
-#pragma omp parallel if (std::ssize(active) >= min_parallel_neighbour_loop)
-  {
-    LeafScratch scratch;
-    NeighbourList list;
-    const auto reach_of = [&p](std::uint32_t i) { return p.h[i]; };
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t g = 0; g < n; ++g)
-      for_each_leaf_chunk<true>(
-          tree, p.pos, groups.leaf[g], groups.of(g), reach_of, scratch,
-          [&](auto chunk, const NeighbourBlock& block) {
-            for (const std::uint32_t i : chunk)
-              store_forces<Form>(
-                  p, i,
-                  particle_sums<Form, K, Conduct>(p, tree, block, inputs, i, alpha_u, list), gas);
-          });
-  }
+  for_each_symmetric_neighbourhood(tree, p, active, [&](std::uint32_t i, const NeighbourList& n) {
+    store_forces<Form>(p, i, particle_sums<Form, K, Conduct>(inputs, i, alpha_u, n), gas);
+  });
 }
 
 }  // namespace force_detail
