@@ -1,6 +1,6 @@
 """Driven turbulence runs (docs/turbulence.md) on a 12^3 lattice, a few dozen steps each: a run
 continued from a restart set is bit for bit the uninterrupted one (snapshot, conservation log
-with the driving's E_in, spectra), and on 2 ranks it agrees with 1 rank to roundoff (the driving
+with the driving's E_in, spectra), and on 2 and 4 ranks it agrees with 1 rank to roundoff (the driving
 is a function of position and of the OU state, which every rank evolves alike).
 
 One thread per rank, so psph is deterministic.
@@ -18,7 +18,7 @@ PARAMS = {"TimeMax": "0.3", "TimeBetSnapshot": "0.15", "MaxSizeTimestep": "0.01"
           "TurbDriveCorrelationTime": "0.2", "TurbDriveUpdateTime": "0.02",
           "PowerSpectrumGrid": "12"}
 SPECTRA = ("VelocityVolumeWeighted", "VelocityMassWeighted", "Density")
-# On 2 ranks only the order of neighbour and rank sums differs: ~1e-12 after tens of steps
+# On 2 or 4 ranks only the order of neighbour and rank sums differs: ~1e-12 after tens of steps
 # (tests/mpi/rank_agreement.py); a driving that differed between ranks (another OU state, a
 # mode missing) would change velocities at first order in a_drive dt ~ 1e-2.
 ACROSS_RANKS_RTOL = 1e-9
@@ -62,13 +62,14 @@ def test_continued_run_is_bitwise_the_uninterrupted_one(tmp_path, ic, run_psph, 
         assert np.array_equal(values, spectra(reference, 2)[name]), name
 
 
-def test_two_ranks_agree_with_one(tmp_path, ic, run_psph, reference):
-    two = run_psph(tmp_path, ic, ranks=2, **PARAMS)
-    fields, totals = compare_runs(reference, two, "snapshot_002.hdf5")
+@pytest.mark.parametrize("ranks", [2, 4])
+def test_more_ranks_agree_with_one(tmp_path, ic, run_psph, reference, ranks):
+    more = run_psph(tmp_path, ic, ranks=ranks, **PARAMS)
+    fields, totals = compare_runs(reference, more, "snapshot_002.hdf5")
     assert max(fields.values()) < ACROSS_RANKS_RTOL, fields
     assert max(totals.values()) < ACROSS_RANKS_RTOL, totals
-    a, b = load_conservation(reference / "conservation.txt"), load_conservation(two / "conservation.txt")
+    a, b = load_conservation(reference / "conservation.txt"), load_conservation(more / "conservation.txt")
     assert np.max(np.abs(a["E_in"] - b["E_in"])) < ACROSS_RANKS_RTOL * a["E_in"][-1]
-    for name, values in spectra(two, 2).items():
+    for name, values in spectra(more, 2).items():
         ref = spectra(reference, 2)[name]
         assert np.max(np.abs(values - ref)) < ACROSS_RANKS_RTOL * ref.max(), name
