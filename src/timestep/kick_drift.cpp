@@ -61,7 +61,8 @@ void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved)
       p.vel_pred[a][i] += p.acc[a][i] * dt;
     }
     // h ~ rho^(-1/3): the prediction for inactive particles, the first guess of the h solve
-    p.h[i] *= std::exp(p.div_v[i] * dt / 3.0);
+    // (exp(0) = 1: a particle with div v = 0 keeps its h, without the exp)
+    if (p.div_v[i] != 0.0) p.h[i] *= std::exp(p.div_v[i] * dt / 3.0);
   }
   const auto identity = [](std::int64_t k) { return static_cast<std::uint32_t>(k); };
   const auto step = [dt](std::int64_t) { return dt; };

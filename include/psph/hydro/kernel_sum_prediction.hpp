@@ -6,7 +6,9 @@
 // thermal variable. From them: y = x / dV, ytilde, the kernel density rho, and the pressure and
 // sound speed consistent with the predicted state (Hopkins 2012 §2.1). The grad-h factor a scales
 // like y / ytilde: with x for xtilde = 1, unchanged for xtilde = x. With dt = 0 this re-expresses
-// the fields for a kicked thermal variable at fixed volume.
+// the fields for a kicked thermal variable at fixed volume. A particle at rest (div v = 0) whose
+// thermal variable has a zero rate is left as it is after a drift (its fields are already those
+// of its state).
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -25,6 +27,9 @@ void predict_kernel_sums(Particles& p, std::span<const std::uint32_t> which, dou
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = which[k];
+    // A drift that moved neither dV (div v = 0) nor the thermal variable (zero rate) changed
+    // nothing here: every factor below would be exactly 1, so the transcendentals are skipped.
+    if (dt > 0.0 && p.div_v[i] == 0.0 && p.dthermal_dt[i] == 0.0) continue;
     const double x_old = p.weight[i];
     const double x = Form::volume::weight(p.mass[i], p.thermal_pred[i], gas.gamma);
     const double compression = std::exp(-p.div_v[i] * dt);  // dV(t) / dV(t + dt)
