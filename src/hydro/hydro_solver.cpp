@@ -23,7 +23,7 @@ class HydroSolverImpl final : public HydroSolver {
   }
   void forces(Particles& p, const Octree& tree, const Box& /*box*/,
               std::span<const std::uint32_t> active) override {
-    force_loop<Form, K>(p, tree, cfg_, active, inputs_);
+    force_loop<Form, K>(p, tree, cfg_, active, inputs_, input_state_);
   }
   void predict(Particles& p, std::span<const std::uint32_t> which, double dt) override {
     predict_kernel_sums<Form>(p, which, dt, cfg_);
@@ -31,7 +31,8 @@ class HydroSolverImpl final : public HydroSolver {
 
  private:
   HydroConfig cfg_;
-  std::vector<ForceInput> inputs_;  // scratch of the force loop
+  std::vector<ForceInput> inputs_;          // scratch of the force loop
+  std::vector<std::uint8_t> input_state_;  // which of inputs_ are ready (force_loop.hpp)
 };
 
 template <class Volume, PressureGradient G, class K>

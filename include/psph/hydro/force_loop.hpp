@@ -6,6 +6,7 @@
 // With ArtCondScheme price08 also the artificial conduction, a template parameter of the pair
 // loop (the choice is made once per force loop, never per pair).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -66,6 +67,56 @@ ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& c
       .g = Form::heating_weight(x, p.y[i], p.gradh[i], gas.gamma),
       .u = Form::internal_energy(gas, p.pressure[i], p.mass[i], x, p.y[i])};
 }
+
+// The inputs of the particles the pair terms read. With many particles active every input is
+// computed first; with fewer than a quarter active each is computed on first use instead, so that
+// a step with few active particles pays for the inputs it reads, not for N of them (checking
+// readiness costs an atomic load per pair: 3% of an all-active Sod step, measured). state[j]: 0
+// not yet, 1 being written by some thread, 2 ready; a thread that finds 1 waits for the writer.
+template <class Form>
+class LazyInputs {
+ public:
+  LazyInputs(const Particles& p, const HydroConfig& cfg, std::size_t active,
+             std::vector<ForceInput>& inputs, std::vector<std::uint8_t>& state)
+      : p_(p), cfg_(cfg), gas_(cfg.gas()), inputs_(inputs), state_(state),
+        all_ready_(4 * active >= p.size()) {
+    inputs_.resize(p.size());
+    if (!all_ready_) {
+      state_.assign(p.size(), 0);
+      return;
+    }
+    const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+    for (std::int64_t i = 0; i < n; ++i) inputs_[i] = force_input<Form>(p_, i, cfg_, gas_);
+  }
+  // Makes the inputs of every particle of `list` ready.
+  void ensure(const NeighbourList& list) const {
+    if (all_ready_) return;
+    for (std::size_t m = 0; m < list.size(); ++m) ensure(list.index[m]);
+  }
+  std::span<const ForceInput> inputs() const { return inputs_; }
+
+ private:
+  void ensure(std::uint32_t j) const {
+    std::atomic_ref<std::uint8_t> s(state_[j]);
+    if (s.load(std::memory_order_acquire) == 2) return;
+    std::uint8_t expected = 0;
+    if (s.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+      inputs_[j] = force_input<Form>(p_, j, cfg_, gas_);
+      s.store(2, std::memory_order_release);
+      return;
+    }
+    while (s.load(std::memory_order_acquire) != 2) {
+    }
+  }
+
+  const Particles& p_;
+  const HydroConfig& cfg_;
+  GasLaw gas_;
+  std::vector<ForceInput>& inputs_;
+  std::vector<std::uint8_t>& state_;
+  bool all_ready_;
+};
 
 // What the pair (a = i, b = j) adds to the sums of i: -total d to the force, to du/dt and the
 // signal velocity; d = r_i - r_j, r2 = |d|^2 > 0. alpha_u: the conduction coefficient (read
@@ -163,31 +214,30 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
 // its active particles, narrowed per chunk).
 template <class Form, class K, bool Conduct>
 void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
-                    std::span<const std::uint32_t> active, std::span<const ForceInput> inputs) {
+                    std::span<const std::uint32_t> active, const LazyInputs<Form>& inputs) {
   const double alpha_u = cfg.conduction.alpha;
   const GasLaw gas = cfg.gas();
   for_each_symmetric_neighbourhood(tree, p, active, [&](std::uint32_t i, const NeighbourList& n) {
-    store_forces<Form>(p, i, particle_sums<Form, K, Conduct>(inputs, i, alpha_u, n), gas);
+    inputs.ensure(n);  // i itself is in n (r = 0)
+    store_forces<Form>(p, i, particle_sums<Form, K, Conduct>(inputs.inputs(), i, alpha_u, n),
+                       gas);
   });
 }
 
 }  // namespace force_detail
 
-// The force loop over the active particles (OpenMP). `inputs` is scratch storage, reused. The
-// conduction scheme is chosen here, once: only price08 pays for the conduction term.
+// The force loop over the active particles (OpenMP). `inputs` and `state` are scratch storage,
+// reused. The conduction scheme is chosen here, once: only price08 pays for the conduction term.
 template <class Form, class K>
 void force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
-                std::span<const std::uint32_t> active, std::vector<ForceInput>& inputs) {
+                std::span<const std::uint32_t> active, std::vector<ForceInput>& inputs,
+                std::vector<std::uint8_t>& state) {
   using namespace force_detail;
-  const auto n_all = static_cast<std::int64_t>(p.size());
-  inputs.resize(p.size());
-  const GasLaw gas = cfg.gas();
-#pragma omp parallel for schedule(static) if (n_all >= min_parallel_particles)
-  for (std::int64_t i = 0; i < n_all; ++i) inputs[i] = force_input<Form>(p, i, cfg, gas);
+  const LazyInputs<Form> lazy(p, cfg, active.size(), inputs, state);
   if (cfg.conduction.scheme == ConductionScheme::price08)
-    run_force_loop<Form, K, true>(p, tree, cfg, active, inputs);
+    run_force_loop<Form, K, true>(p, tree, cfg, active, lazy);
   else
-    run_force_loop<Form, K, false>(p, tree, cfg, active, inputs);
+    run_force_loop<Form, K, false>(p, tree, cfg, active, lazy);
 }
 
 }  // namespace psph
