@@ -7,7 +7,7 @@
 
 namespace psph {
 
-void check_gravity_params(const params::ParamSet& params, int num_ranks) {
+void check_gravity_params(const params::ParamSet& params) {
   if (!params.flag("SelfGravity")) return;
   const std::string where = params.key_location("SelfGravity");
   if (params.flag("PeriodicBoundariesOn") && !params.has("PMGridSize"))
@@ -20,14 +20,10 @@ void check_gravity_params(const params::ParamSet& params, int num_ranks) {
     throw InputError(fmt::format("{}: SofteningGas: required with SelfGravity 1 (with the "
                                  "Softening<Type> of every other particle type the ICs hold)",
                                  where));
-  if (num_ranks > 1)
-    throw InputError(fmt::format("{}: SelfGravity: self-gravity runs on one MPI rank only for "
-                                 "now (the tree walk does not import other ranks' particles); "
-                                 "got {} ranks",
-                                 where, num_ranks));
 }
 
-void check_particle_types(const params::ParamSet& params, const TypeCounts& counts) {
+void check_particle_types(const params::ParamSet& params, const TypeCounts& counts,
+                          int num_ranks) {
   const bool gravity = params.flag("SelfGravity");
   for (int k = 0; k < gravity::num_particle_types; ++k) {
     if (counts[k] == 0) continue;
@@ -35,6 +31,11 @@ void check_particle_types(const params::ParamSet& params, const TypeCounts& coun
       throw InputError(fmt::format("{}: SelfGravity: the ICs hold {} collisionless particles of "
                                    "type {}, which feel gravity only: set SelfGravity 1",
                                    params.key_location("SelfGravity"), counts[k], k));
+    if (k > 0 && num_ranks > 1)
+      throw InputError(fmt::format("{}: SelfGravity: the ICs hold {} collisionless particles of "
+                                   "type {}, which run on one MPI rank only for now (the domain "
+                                   "does not distribute them); got {} ranks",
+                                   params.key_location("SelfGravity"), counts[k], k, num_ranks));
     if (k > 0 && params.flag("PeriodicBoundariesOn"))
       throw InputError(fmt::format("{}: PeriodicBoundariesOn: the ICs hold {} collisionless "
                                    "particles of type {}, which run in open boxes only for now",
@@ -73,7 +74,7 @@ gravity::GravityConfig gravity_config_from_params(const params::ParamSet& params
   gravity::GravityConfig c;
   c.on = params.flag("SelfGravity");
   if (!c.on) return c;
-  check_gravity_params(params, 1);
+  check_gravity_params(params);
   for (int k = 0; k < gravity::num_particle_types; ++k)
     if (params.has(gravity::softening_keys[k]))
       c.softening[k] = params.real(gravity::softening_keys[k]);

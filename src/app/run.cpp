@@ -90,9 +90,10 @@ RunEnd run_from_ics(const params::ParamSet& params, Domain& domain) {
   RunSetup setup;
   guarded("reading the initial conditions", [&] {
     domain.collectively([&] {
-      check_gravity_params(params, domain.num_ranks());
+      check_gravity_params(params);
       ic = read_ics(params, domain);
-      check_particle_types(params, type_counts(ic.total_count, ic.collisionless));
+      check_particle_types(params, type_counts(ic.total_count, ic.collisionless),
+                           domain.num_ranks());
       setup = make_run_setup(params, ic);
       check_inside_box(ic.particles, setup.box, ic.file);
     });
@@ -114,11 +115,12 @@ RunEnd run_from_ics(const params::ParamSet& params, Domain& domain) {
 RestartSet read_restart(const params::ParamSet& params, const Domain& domain, RunSetup& setup) {
   RestartSet set;
   domain.collectively([&] {
-    check_gravity_params(params, domain.num_ranks());
+    check_gravity_params(params);
     set = read_restart_set(find_restart_set(params.text("OutputDir")), domain.rank(),
                            domain.num_ranks());
     check_restart_compatible(params, set);
-    check_particle_types(params, type_counts(set.header.total_particles, set.collisionless));
+    check_particle_types(params, type_counts(set.header.total_particles, set.collisionless),
+                         domain.num_ranks());
     setup = make_run_setup(params, set.run.box);
   });
   if (set.domain) {

@@ -57,7 +57,7 @@ Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t t
       hydro_(make_hydro_solver(setup.hydro)),
       total_particles_(total) {
   if (setup.driving.on()) driving_.emplace(setup.driving, setup.box, setup.time_begin);
-  if (setup.gravity.on) gravity_.emplace(setup.gravity, setup.box);
+  if (setup.gravity.on) gravity_.emplace(setup.gravity, setup.box, domain.ranks());
 }
 
 Simulation::Simulation(const RunSetup& setup, InitialConditions ic, Domain& domain)
@@ -220,7 +220,7 @@ void Simulation::force_phase(const std::vector<std::uint32_t>& owned,
       domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned); });
     });
   if (gravity_)
-    timers_.time("gravity", [&] { gravity_->add_accelerations(p_, owned, c_, collisionless); });
+    timers_.time("gravity", [&] { gravity_->add_accelerations(p_, domain_.owned(), owned, c_, collisionless); });
   if (driving_)
     timers_.time("driving", [&] {
       driving_->advance_to(time_);
@@ -442,6 +442,7 @@ void Simulation::print_progress(double dt, double step_wall, long long active) c
 // Figures of this invocation (a continued run counts from its restart).
 void Simulation::print_summary(double wall, long steps, long long updates) const {
   const DomainCounters c = domain_.totals();
+  const std::array<double, 7> g = gravity_totals();
   if (!domain_.is_root()) return;
   fmt::print("run summary: steps {}, particle updates {}, wall {:.3f} s, updates per second "
              "{:.4g}\n",
@@ -449,14 +450,29 @@ void Simulation::print_summary(double wall, long steps, long long updates) const
   for (const auto& [name, seconds] : timers_.totals())
     fmt::print("  phase {:<10s} {:10.3f} s\n", name, seconds);
   if (gravity_)
-    fmt::print("gravity: particle forces {}, interactions per force {:.0f}\n", gravity_->walks(),
-               static_cast<double>(gravity_->interactions()) /
-                   static_cast<double>(std::max<std::uint64_t>(gravity_->walks(), 1)));
-  if (domain_.num_ranks() > 1) print_domain_summary(c, steps);
+    fmt::print("gravity: particle forces {:.0f}, interactions per force {:.0f}\n", g[0],
+               g[1] / std::max(g[0], 1.0));
+  if (domain_.num_ranks() > 1) print_domain_summary(c, steps, g);
 }
 
-// The Domain's counters (all ranks): per halo build the ghosts, per step the bytes sent.
-void Simulation::print_domain_summary(const DomainCounters& c, long run_steps) const {
+// Over all ranks: the gravity walks, their interactions, then per gravity::ImportCounters the
+// force computations (of all ranks), the nodes, pruned nodes, particles and bytes imported.
+std::array<double, 7> Simulation::gravity_totals() const {
+  std::array<double, 7> g{};
+  if (!gravity_) return g;
+  const gravity::ImportCounters& in = gravity_->imports();
+  g = {static_cast<double>(gravity_->walks()), static_cast<double>(gravity_->interactions()),
+       static_cast<double>(in.force_computations), static_cast<double>(in.nodes),
+       static_cast<double>(in.pruned), static_cast<double>(in.particles),
+       static_cast<double>(in.bytes)};
+  domain_.sum_each(g);
+  return g;
+}
+
+// The Domain's counters (all ranks): per halo build the ghosts, per step the bytes sent; with
+// self-gravity per force computation what a rank imported of the others' trees (gravity_totals).
+void Simulation::print_domain_summary(const DomainCounters& c, long run_steps,
+                                      const std::array<double, 7>& g) const {
   const auto ranks = static_cast<std::uint64_t>(domain_.num_ranks());
   const double builds = static_cast<double>(c.halo_builds / ranks);
   const double ghosts = builds > 0 ? c.ghosts / builds : 0.0;
@@ -469,6 +485,13 @@ void Simulation::print_domain_summary(const DomainCounters& c, long run_steps) c
              ghosts, ghosts / static_cast<double>(std::max<std::size_t>(total_particles_, 1)),
              c.halo_bytes / steps, c.ghost_update_bytes / steps, c.changed_record_bytes / steps,
              c.exchanges / ranks, c.exchanged_particles, c.exchange_bytes);
+  if (!gravity_) return;
+  const double per = std::max(g[2], 1.0);  // force computations of all ranks
+  fmt::print("domain: gravity imports per rank and force computation {:.0f}: nodes {:.0f} "
+             "(pruned {:.0f}), particles {:.0f} (import fraction {:.4f}), bytes {:.0f}\n",
+             g[2] / static_cast<double>(ranks), g[3] / per, g[4] / per, g[5] / per,
+             g[5] / per / static_cast<double>(std::max<std::size_t>(total_particles_, 1)),
+             g[6] / per);
 }
 
 bool Simulation::finished() const { return stepper_.segment_done() && time_ >= setup_.time_max; }

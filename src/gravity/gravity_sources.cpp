@@ -4,8 +4,12 @@ namespace psph::gravity {
 
 namespace {
 
-void append(std::vector<double>& to, const std::vector<double>& from) {
-  to.insert(to.end(), from.begin(), from.end());
+// The first n of from, then all of more.
+std::vector<double> joined(const std::vector<double>& from, std::size_t n,
+                           const std::vector<double>& more) {
+  std::vector<double> to(from.begin(), from.begin() + static_cast<std::ptrdiff_t>(n));
+  to.insert(to.end(), more.begin(), more.end());
+  return to;
 }
 
 }  // namespace
@@ -18,19 +22,14 @@ std::vector<std::uint32_t> GravitySources::rows_of(
   return rows;
 }
 
-GravitySources gravity_sources(const Particles& gas, const Collisionless& collisionless,
-                               const SofteningTable& eps) {
+GravitySources gravity_sources(const Particles& gas, std::size_t owned,
+                               const Collisionless& collisionless, const SofteningTable& eps) {
   GravitySources s;
-  s.num_gas = gas.size();
-  for (int a = 0; a < 3; ++a) {
-    s.pos[a] = gas.pos[a];
-    append(s.pos[a], collisionless.pos[a]);
-  }
-  s.mass = gas.mass;
-  append(s.mass, collisionless.mass);
-  s.old_acc = gas.grav_acc_old;
-  append(s.old_acc, collisionless.grav_acc_old);
-  std::vector<std::uint8_t> types(gas.size(), 0);
+  s.num_gas = owned;
+  for (int a = 0; a < 3; ++a) s.pos[a] = joined(gas.pos[a], owned, collisionless.pos[a]);
+  s.mass = joined(gas.mass, owned, collisionless.mass);
+  s.old_acc = joined(gas.grav_acc_old, owned, collisionless.grav_acc_old);
+  std::vector<std::uint8_t> types(owned, 0);
   types.insert(types.end(), collisionless.type.begin(), collisionless.type.end());
   s.support = spline_supports(types, eps);
   return s;

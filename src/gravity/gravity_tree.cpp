@@ -1,7 +1,9 @@
 #include "psph/gravity/gravity_tree.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
+#include <utility>
 
 namespace psph::gravity {
 namespace {
@@ -41,7 +43,7 @@ GravityTree::GravityTree(const Octree& tree, const Vec3Field& pos, std::span<con
   for (std::size_t i = 0; i < src.size(); ++i) {
     const OctreeCell& c = cells[i];
     nodes_[i] = {c.centre_of_mass, c.mass, {},  c.centre, 2.0 * c.half_width, 0.0,
-                 src[i].begin,     src[i].end, src[i].next, src[i].leaf, 0.0};
+                 src[i].begin,     src[i].end, src[i].next, src[i].leaf, 0.0, false};
   }
   // Children follow their parent in depth-first order: a reverse sweep finishes them first.
   for (auto i = static_cast<std::uint32_t>(nodes_.size()); i-- > 0;) {
@@ -50,6 +52,19 @@ GravityTree::GravityTree(const Octree& tree, const Vec3Field& pos, std::span<con
     else
       combine_children(i);
   }
+}
+
+GravityTree::GravityTree(std::vector<GravityNode> nodes, Vec3Field pos, std::vector<double> mass,
+                         std::vector<double> h)
+    : nodes_(std::move(nodes)), pos_(std::move(pos)), mass_(std::move(mass)), h_(std::move(h)) {
+  const std::size_t n = mass_.size();
+  if (pos_[0].size() != n || pos_[1].size() != n || pos_[2].size() != n || h_.size() != n)
+    throw std::invalid_argument("GravityTree: position, mass and h arrays differ in length");
+  for (const GravityNode& node : nodes_)
+    if (node.begin > node.end || node.end > n || node.next > nodes_.size())
+      throw std::invalid_argument("GravityTree: a node's particles lie beyond the arrays");
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0u);
 }
 
 void GravityTree::leaf_moments(GravityNode& node) const {

@@ -1,33 +1,55 @@
 #include "psph/gravity/self_gravity.hpp"
 
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "psph/gravity/gravity_sources.hpp"
 #include "psph/gravity/gravity_tree.hpp"
 #include "psph/gravity/pm_mesh.hpp"
+#include "psph/gravity/target_boxes.hpp"
+#include "psph/gravity/tree_import.hpp"
 #include "psph/gravity/tree_pm.hpp"
 
 namespace psph::gravity {
 
-SelfGravity::SelfGravity(const GravityConfig& config, const Box& box)
-    : config_(config), box_(box) {
+SelfGravity::SelfGravity(const GravityConfig& config, const Box& box, const Ranks& ranks)
+    : config_(config), box_(box), ranks_(ranks) {
   if (box.periodic)
-    mesh_ = std::make_unique<PmMesh>(pm_settings(config.tree_pm, box.size[0]), MPI_COMM_SELF);
+    mesh_ = std::make_unique<PmMesh>(pm_settings(config.tree_pm, box.size[0]),
+                                     ranks.size() > 1 ? ranks.comm() : MPI_COMM_SELF);
 }
 
 SelfGravity::~SelfGravity() = default;
 
-void SelfGravity::add_accelerations(Particles& p, std::span<const std::uint32_t> active,
-                                    Collisionless& c, std::span<const std::uint32_t> active_c) {
-  const GravitySources s = gravity_sources(p, c, config_.softening);
+void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
+                                    std::span<const std::uint32_t> active, Collisionless& c,
+                                    std::span<const std::uint32_t> active_c) {
+  const GravitySources s = gravity_sources(p, owned, c, config_.softening);
   tree_.build(s.pos, s.support, s.mass, box_);
   const GravityTree tree(tree_, s.pos, s.mass, s.support);
   const std::vector<std::uint32_t> rows = s.rows_of(active, active_c);
+  const double side = box_.size[0];
+  std::optional<TreeImport> in;
+  RemoteSources remote;
+  if (ranks_.size() > 1) {
+    const WalkGeometry geometry =
+        mesh_ ? WalkGeometry{true, side, force_split(config_.tree_pm, side).cutoff}
+              : WalkGeometry{};
+    in.emplace(import_tree(ranks_, tree, target_boxes(tree, config_.options, s.old_acc, rows),
+                           config_.options, geometry));
+    std::array<double, 1> mass{tree.nodes().empty() ? 0.0 : tree.nodes()[0].mass};
+    ranks_.ordered_sum_each(mass);
+    remote = {&in->tree, mass[0]};
+    imports_ = {imports_.force_computations + 1, imports_.nodes + in->nodes,
+                imports_.pruned + in->pruned, imports_.particles + in->particles,
+                imports_.bytes + in->bytes};
+  }
   const GravityResult r =
-      mesh_ ? tree_pm_gravity(*mesh_, tree, config_.options, box_.size[0],
-                              force_split(config_.tree_pm, box_.size[0]), s.pos, s.mass,
-                              s.old_acc, rows)
-            : tree_gravity(tree, config_.options, s.old_acc, rows);
+      mesh_ ? tree_pm_gravity(*mesh_, tree, config_.options, side,
+                              force_split(config_.tree_pm, side), s.pos, s.mass, s.old_acc, rows,
+                              remote)
+            : tree_gravity(tree, config_.options, s.old_acc, rows, remote);
   const auto record = [&r](std::vector<double>& potential, std::vector<double>& old,
                            std::uint32_t i, std::size_t k) {
     potential[i] = r.potential[k];

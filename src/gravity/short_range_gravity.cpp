@@ -65,15 +65,20 @@ struct PeriodicShortRange {
 GravityResult short_range_gravity(const GravityTree& tree, const GravityOptions& options,
                                   double side, const ForceSplit& split,
                                   std::span<const double> old_acc_magnitude,
-                                  std::span<const std::uint32_t> targets) {
+                                  std::span<const std::uint32_t> targets,
+                                  const RemoteSources& remote) {
   if (!(split.split_scale > 0.0) || !(split.cutoff <= 0.5 * side))
     throw std::invalid_argument(
         "short_range_gravity: the split scale must be positive and the cut-off at most half the "
         "box");
   const PeriodicShortRange in{side, 0.5 / split.split_scale, split.cutoff};
-  GravityResult r = walk_detail::walk_targets(tree, options, old_acc_magnitude, targets, in);
+  GravityResult r =
+      walk_detail::walk_targets(tree, options, old_acc_magnitude, targets, in, remote.tree);
   // The part beyond r_cut at the mean density (force_split.hpp), the same for every particle.
-  const double rho = tree.nodes().empty() ? 0.0 : tree.nodes()[0].mass / (side * side * side);
+  const double mass = remote.tree ? remote.mass
+                      : tree.nodes().empty() ? 0.0
+                                             : tree.nodes()[0].mass;
+  const double rho = mass / (side * side * side);
   const double beyond = -4.0 * constants::pi * options.g * rho *
                         erfc_tail_moment(in.alpha * split.cutoff) / (in.alpha * in.alpha);
   for (double& phi : r.potential) phi += beyond;

@@ -38,9 +38,10 @@ GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& option
 
 GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& options,
                            std::span<const double> old_acc_magnitude,
-                           std::span<const std::uint32_t> targets) {
+                           std::span<const std::uint32_t> targets,
+                           const RemoteSources& remote) {
   return walk_detail::walk_targets(tree, options, old_acc_magnitude, targets,
-                                   NewtonianInteraction{});
+                                   NewtonianInteraction{}, remote.tree);
 }
 
 }  // namespace psph::gravity

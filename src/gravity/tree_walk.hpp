@@ -27,10 +27,12 @@ namespace psph::gravity::walk_detail {
 // What one target needs to decide on a node: its position, support, and the opening threshold.
 struct Target {
   std::array<double, 3> x;
-  std::uint32_t self;  // tree position, skipped in leaf sums
+  std::uint32_t self;  // tree position, skipped in leaf sums (no_self: not in the tree)
   double h;
   double acc_threshold;  // alpha |a_old| / G (relative criterion) or 0 (geometric)
 };
+
+inline constexpr std::uint32_t no_self = 0xffffffffu;
 
 struct Field {
   std::array<double, 3> acc{};
@@ -74,12 +76,12 @@ void add_leaf(const GravityTree& tree, const GravityNode& node, const Target& t,
   f.particles += node.end - node.begin - (t.self >= node.begin && t.self < node.end ? 1 : 0);
 }
 
-// Stackless walk: an accepted node contributes its multipoles and its subtree is skipped.
+// Stackless walk, adding to f: an accepted node contributes its multipoles and its subtree is
+// skipped. A pruned node (an import whose subtree was not sent) is accepted whole.
 template <class Interaction>
-Field walk(const GravityTree& tree, const Target& t, const GravityOptions& o,
-           const Interaction& in) {
+void walk(const GravityTree& tree, const Target& t, const GravityOptions& o,
+          const Interaction& in, Field& f) {
   const auto nodes = tree.nodes();
-  Field f;
   for (std::uint32_t i = 0; i < nodes.size();) {
     const GravityNode& node = nodes[i];
     if (in.skip(node, t.x)) {
@@ -88,7 +90,7 @@ Field walk(const GravityTree& tree, const Target& t, const GravityOptions& o,
     }
     const std::array<double, 3> y = in.offset(t.x, node.centre_of_mass);
     const double r2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
-    if (node.mass > 0.0 && !must_open(node, t, r2, o, in)) {
+    if (node.mass > 0.0 && (node.pruned || !must_open(node, t, r2, o, in))) {
       const MultipoleTerm m = in.node(o.g, node, y, r2, o.quadrupole);
       for (int a = 0; a < 3; ++a) f.acc[a] += m.acc[a];
       f.potential += m.potential;
@@ -101,7 +103,15 @@ Field walk(const GravityTree& tree, const Target& t, const GravityOptions& o,
       i = node.next;
     }
   }
-  return f;
+}
+
+// The opening threshold of the target i: alpha |a_old| / G with the relative criterion and an
+// old acceleration, else 0 (the geometric criterion).
+inline double opening_threshold(const GravityOptions& options,
+                                std::span<const double> old_acc_magnitude, std::uint32_t i) {
+  const bool relative =
+      options.criterion == OpeningCriterion::relative && !old_acc_magnitude.empty();
+  return relative ? options.err_tol_force_acc * old_acc_magnitude[i] / options.g : 0.0;
 }
 
 // Targets as (tree position, result row), in tree order: neighbouring walks share the cache.
@@ -120,16 +130,16 @@ inline std::vector<std::pair<std::uint32_t, std::uint32_t>> targets_in_tree_orde
   return walks;
 }
 
-// Every target's walk (OpenMP over targets), rows following targets; the contract of
+// Every target's walk (OpenMP over targets) of the tree and then of the imports (if any: the
+// other ranks' sources, none of them a target), rows following targets; the contract of
 // tree_gravity() (tree_gravity.hpp) for the interaction `in`.
 template <class Interaction>
 GravityResult walk_targets(const GravityTree& tree, const GravityOptions& options,
                            std::span<const double> old_acc_magnitude,
-                           std::span<const std::uint32_t> targets, const Interaction& in) {
+                           std::span<const std::uint32_t> targets, const Interaction& in,
+                           const GravityTree* imports = nullptr) {
   if (!old_acc_magnitude.empty() && old_acc_magnitude.size() != tree.size())
     throw std::invalid_argument("tree_gravity: old accelerations differ in length from the tree");
-  const bool relative =
-      options.criterion == OpeningCriterion::relative && !old_acc_magnitude.empty();
   const auto walks = targets_in_tree_order(tree, targets);
   const Vec3Field& pos = tree.positions();
   GravityResult out;
@@ -140,10 +150,14 @@ GravityResult walk_targets(const GravityTree& tree, const GravityOptions& option
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : node_count, particle_count)
   for (std::int64_t w = 0; w < num; ++w) {
     const auto [k, row] = walks[w];
-    const double threshold =
-        relative ? options.err_tol_force_acc * old_acc_magnitude[targets[row]] / options.g : 0.0;
-    const Target t{{pos[0][k], pos[1][k], pos[2][k]}, k, tree.supports()[k], threshold};
-    const Field f = walk(tree, t, options, in);
+    const double threshold = opening_threshold(options, old_acc_magnitude, targets[row]);
+    Target t{{pos[0][k], pos[1][k], pos[2][k]}, k, tree.supports()[k], threshold};
+    Field f;
+    walk(tree, t, options, in, f);
+    if (imports) {
+      t.self = no_self;
+      walk(*imports, t, options, in, f);
+    }
     for (int a = 0; a < 3; ++a) out.acc[a][row] = f.acc[a];
     out.potential[row] = f.potential;
     node_count += f.nodes;

@@ -113,7 +113,7 @@ TEST(SelfGravity, AddsTheFieldOfTheActiveParticlesOnly) {
   for (const double bound : {1e-2, 0.005}) {
     const Particles before = p;
     Collisionless none;  // gas only
-    gravity.add_accelerations(p, active, none, {});
+    gravity.add_accelerations(p, p.size(), active, none, {});
     EXPECT_LT(p99_error(before, p, active), bound);
     std::vector<std::uint8_t> is_active(p.size(), 0);
     for (const std::uint32_t i : active) is_active[i] = 1;
@@ -149,7 +149,7 @@ TEST(SelfGravity, PotentialEnergyOfAPair) {
   SelfGravity gravity(c, open_box);
   const std::vector<std::uint32_t> both{0, 1};
   Collisionless none;
-  gravity.add_accelerations(p, both, none, {});
+  gravity.add_accelerations(p, p.size(), both, none, {});
   EXPECT_NEAR(SelfGravity::potential_energy(p, 2, none), -0.7 * 2.0 * 3.0 / 1.0, 1e-15);
   EXPECT_NEAR(p.acc[0][0], 0.7 * 3.0, 1e-15);   // towards the other body, G m2 / d^2
   EXPECT_NEAR(p.acc[0][1], -0.7 * 2.0, 1e-15);

@@ -1,5 +1,6 @@
 // The gravity sources of a step (gravity/gravity_sources.hpp): gas then collisionless rows, each
-// softened by its type's eps, and the rows of the active particles of both sets.
+// softened by its type's eps (the owned gas only), and the rows of the active particles of both
+// sets.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -23,7 +24,7 @@ TEST(GravitySources, GasThenCollisionlessWithTheirTypesSoftening) {
   c.pos[0] = {0.3, 0.4, 0.5};
   c.grav_acc_old = {8.0, 9.0, 10.0};
   const SofteningTable eps{0.5, 0.25, 0.0, 0.0, 0.125, 0.0};
-  const GravitySources s = gravity_sources(gas, c, eps);
+  const GravitySources s = gravity_sources(gas, 2, c, eps);
   EXPECT_EQ(s.num_gas, 2u);
   EXPECT_EQ(s.mass, (std::vector<double>{1, 2, 5, 6, 7}));
   EXPECT_EQ(s.pos[0], (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5}));
@@ -33,6 +34,11 @@ TEST(GravitySources, GasThenCollisionlessWithTheirTypesSoftening) {
   EXPECT_EQ(s.rows_of(std::vector<std::uint32_t>{1}, std::vector<std::uint32_t>{0, 2}),
             (std::vector<std::uint32_t>{1, 2, 4}));
   // A type present without a softening is refused (the run refuses it earlier, with the key).
-  EXPECT_THROW(gravity_sources(gas, c, SofteningTable{0.5, 0.25, 0, 0, 0, 0}),
+  EXPECT_THROW(gravity_sources(gas, 2, c, SofteningTable{0.5, 0.25, 0, 0, 0, 0}),
                std::invalid_argument);
+  // On several ranks the gas particles behind the owned ones are ghosts: not sources.
+  const GravitySources owned = gravity_sources(gas, 1, c, eps);
+  EXPECT_EQ(owned.num_gas, 1u);
+  EXPECT_EQ(owned.mass, (std::vector<double>{1, 5, 6, 7}));
+  EXPECT_EQ(owned.pos[0], (std::vector<double>{0.1, 0.3, 0.4, 0.5}));
 }

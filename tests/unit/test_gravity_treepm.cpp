@@ -202,8 +202,7 @@ TEST(TreePmParams, DefaultsAndRefusals) {
   EXPECT_THROW(check_gravity_params(params::parse_params("InitCondFile ic.hdf5\nOutputDir out\n"
                                                          "TimeMax 1\nPeriodicBoundariesOn 1\n"
                                                          "SelfGravity 1\nSofteningGas 0.01\n",
-                                                         "run.param"),
-                                    1),
+                                                         "run.param")),
                InputError);
 }
 

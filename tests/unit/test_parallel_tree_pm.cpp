@@ -260,7 +260,7 @@ TEST(SelfGravityPeriodic, AddsTheTreePmFieldToTheActiveParticlesOnly) {
   Collisionless none;  // gas only: TreePM runs the gas alone
   for (int pass = 0; pass < 2; ++pass) {
     for (auto& a : p.acc) std::fill(a.begin(), a.end(), 0.0);
-    gravity.add_accelerations(p, all, none, {});
+    gravity.add_accelerations(p, p.size(), all, none, {});
     const GravityResult r = tree_pm_gravity(mesh, tree, c.options, 1.0,
                                             force_split(c.tree_pm, 1.0), s.pos, s.mass, old, all);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -273,7 +273,7 @@ TEST(SelfGravityPeriodic, AddsTheTreePmFieldToTheActiveParticlesOnly) {
   const Vec3Field before = p.acc;
   std::vector<std::uint32_t> even;
   for (std::uint32_t i = 0; i < p.size(); i += 2) even.push_back(i);
-  gravity.add_accelerations(p, even, none, {});
+  gravity.add_accelerations(p, p.size(), even, none, {});
   for (std::uint32_t i = 1; i < p.size(); i += 2)
     for (int a = 0; a < 3; ++a) EXPECT_EQ(p.acc[a][i], before[a][i]);
   EXPECT_NE(p.acc[0][0], before[0][0]);

@@ -9,19 +9,19 @@
 
 namespace psph {
 
-// Throws InputError (naming the key) for SelfGravity 1 in a periodic box without PMGridSize,
-// without any Softening<Type> key, or on more than one MPI rank (the tree walk does not yet
-// import other ranks' particles). Run before the ICs are read.
-void check_gravity_params(const params::ParamSet& params, int num_ranks);
+// Throws InputError (naming the key) for SelfGravity 1 in a periodic box without PMGridSize or
+// without any Softening<Type> key. Run before the ICs are read.
+void check_gravity_params(const params::ParamSet& params);
 
 // Particles of each GADGET type in the ICs (or a restart set).
 using TypeCounts = std::array<std::uint64_t, gravity::num_particle_types>;
 
 // Throws InputError (naming the key) if the ICs hold collisionless particles without
-// SelfGravity 1 or in a periodic box, or with SelfGravity 1 a type whose Softening<Type> is not
-// given. Run after the
+// SelfGravity 1, on more than one MPI rank (the domain does not distribute them yet) or in a
+// periodic box, or with SelfGravity 1 a type whose Softening<Type> is not given. Run after the
 // ICs are read, before any output.
-void check_particle_types(const params::ParamSet& params, const TypeCounts& counts);
+void check_particle_types(const params::ParamSet& params, const TypeCounts& counts,
+                          int num_ranks);
 
 // Self-gravity settings from SelfGravity, GravityConstantInternal (0: G from the units),
 // TypeOfOpeningCriterion, ErrTolTheta, ErrTolForceAcc and the Softening<Type> keys given, and in

@@ -22,9 +22,10 @@ struct GravitySources {
                                      std::span<const std::uint32_t> collisionless) const;
 };
 
-// Every gas particle (softening eps[0]) and every collisionless one (eps of its type). Throws
-// std::invalid_argument naming the particle if its type has no positive softening.
-GravitySources gravity_sources(const Particles& gas, const Collisionless& collisionless,
-                               const SofteningTable& eps);
+// The gas particles [0, owned) (softening eps[0]; the ghosts behind them are other ranks') and
+// every collisionless one (eps of its type). Throws std::invalid_argument naming the particle if
+// its type has no positive softening.
+GravitySources gravity_sources(const Particles& gas, std::size_t owned,
+                               const Collisionless& collisionless, const SofteningTable& eps);
 
 }  // namespace psph::gravity

@@ -24,6 +24,9 @@ struct GravityNode {
   std::uint32_t begin, end, next;     // tree positions and the index after the subtree
   bool leaf;
   double second_moment;  // sum m |d|^2 about the centre of mass (short_range_terms.hpp)
+  // An imported node whose subtree another rank did not send (tree_import.hpp): accepted whole,
+  // as that rank's test found it acceptable from every point of this rank's target boxes.
+  bool pruned;
 };
 
 // Leaf size of the octree gravity is built on: leaves are summed particle by particle unless
@@ -36,6 +39,12 @@ class GravityTree {
   // particle (spline_supports). Throws std::invalid_argument if the lengths differ.
   GravityTree(const Octree& tree, const Vec3Field& pos, std::span<const double> mass,
               std::span<const double> h);
+  // A tree given as its nodes (depth-first, begin/end/next as built; a forest of several roots
+  // is walked as one tree) and its particles in tree order: the imports of tree_import.hpp.
+  // Throws std::invalid_argument if the particle arrays differ in length or a node's range
+  // lies beyond them.
+  GravityTree(std::vector<GravityNode> nodes, Vec3Field pos, std::vector<double> mass,
+              std::vector<double> h);
 
   std::span<const GravityNode> nodes() const { return nodes_; }
   std::size_t size() const { return order_.size(); }

@@ -20,11 +20,13 @@
 namespace psph::gravity {
 
 // The tree must have been built over a periodic cube of side `side` (positions in [0, L)).
-// Rows follow targets, as tree_gravity(). Throws std::invalid_argument unless
+// Rows follow targets, as tree_gravity(); remote: the other ranks' sources (tree_gravity.hpp).
+// Throws std::invalid_argument unless
 // 0 < r_s and r_cut <= L / 2 (one image within reach), or for tree_gravity()'s reasons.
 GravityResult short_range_gravity(const GravityTree& tree, const GravityOptions& options,
                                   double side, const ForceSplit& split,
                                   std::span<const double> old_acc_magnitude,
-                                  std::span<const std::uint32_t> targets);
+                                  std::span<const std::uint32_t> targets,
+                                  const RemoteSources& remote = {});
 
 }  // namespace psph::gravity

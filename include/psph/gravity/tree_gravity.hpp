@@ -29,6 +29,14 @@ struct GravityResult {
   std::uint64_t particle_interactions = 0;
 };
 
+// What the other ranks' particles contribute (runs on several ranks, tree_import.hpp): the parts
+// of their trees this rank's targets need, walked after the local tree by the same walk, and the
+// mass of every rank together (the mean density of TreePM's potential). No tree: one rank.
+struct RemoteSources {
+  const GravityTree* tree = nullptr;
+  double mass = 0.0;
+};
+
 // old_acc_magnitude: |a| of every particle from the last force computation (constructor order), or
 // empty; a particle whose entry is 0 (no earlier force) is walked with the geometric criterion.
 // Throws std::invalid_argument if it is non-empty and of another length than the tree.
@@ -36,10 +44,11 @@ struct GravityResult {
 GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& options,
                            std::span<const double> old_acc_magnitude);
 // The same for the particles `targets` only (indices in constructor order; the sources are
-// still every particle): rows follow targets. Throws std::invalid_argument for an index out of
-// range.
+// still every particle, and those of remote): rows follow targets. Throws std::invalid_argument
+// for an index out of range.
 GravityResult tree_gravity(const GravityTree& tree, const GravityOptions& options,
                            std::span<const double> old_acc_magnitude,
-                           std::span<const std::uint32_t> targets);
+                           std::span<const std::uint32_t> targets,
+                           const RemoteSources& remote = {});
 
 }  // namespace psph::gravity

@@ -17,13 +17,15 @@ inline PmSettings pm_settings(const TreePmSettings& s, double side) {
   return {s.grid, side, force_split(s, side).split_scale, s.assignment, s.interlace};
 }
 
-// One rank holding every particle: the targets' TreePM field. The tree is over pos, mass and the
-// supports in that order (GravityTree); the mesh over the same box. Rows follow targets.
+// The targets' TreePM field. The tree is over this rank's pos, mass and supports in that order
+// (GravityTree), remote the other ranks' sources (none on one rank); the mesh, over the same box,
+// spans the ranks (collective). Rows follow targets.
 GravityResult tree_pm_gravity(PmMesh& mesh, const GravityTree& tree,
                               const GravityOptions& options, double side,
                               const ForceSplit& split, const Vec3Field& pos,
                               std::span<const double> mass,
                               std::span<const double> old_acc_magnitude,
-                              std::span<const std::uint32_t> targets);
+                              std::span<const std::uint32_t> targets,
+                              const RemoteSources& remote = {});
 
 }  // namespace psph::gravity
