@@ -1,22 +1,19 @@
 """Self-gravity in the run loop on the Evrard (1988) sphere (ics/make_evrard.py; docs/evrard.md):
 the early infall against the analytic acceleration, the potential written to snapshots against
-direct summation and the conservation log, the energy at the output times, and the refusal of what is not built yet
-(several MPI ranks; a periodic box without PMGridSize and a missing SofteningGas are tests/cli
-cases).
+direct summation and the conservation log, the energy at the output times, the collapse on two MPI
+ranks against the same criteria and the one-rank run (a periodic box without PMGridSize and a
+missing SofteningGas are refused: tests/cli cases; collisionless particles on several ranks:
+test_hernquist_run.py).
 
 The runs use 2000 particles (seconds); the issue's criterion (|dE/E| <= 1% to t = 3 at 1e4
 particles) is scripts/suite evrard's (docs/evrard.md has its numbers).
 """
-import subprocess
-
 import h5py
 import numpy as np
 import pytest
 
-from conftest import psph_binary
 from ics import make_evrard
 from psph_tools import evrard, gravity
-from psph_tools.mpirun import mpirun_command
 from psph_tools.profiles import radial_distance, radial_velocity
 from psph_tools.snapshot import load_snapshot
 from psph_tools.suite.evrard import evrard_ic_writer, evrard_params
@@ -117,14 +114,33 @@ def test_energy_at_output_times_before_the_bounce(collapse):
     assert evrard.energy_drift(history["E_tot"]) <= 2e-3, history["E_tot"]
 
 
-def test_self_gravity_on_two_ranks_is_refused(tmp_path, ic):
-    params = evrard_params(SOFTENING, "pressure-entropy", time_max=0.1)
-    lines = [f"InitCondFile {ic}", f"OutputDir {tmp_path / 'out'}"]
-    lines += [f"{k} {v}" for k, v in params.items()]
-    (tmp_path / "run.param").write_text("\n".join(lines) + "\n")
-    cmd = mpirun_command(2, [str(psph_binary()), str(tmp_path / "run.param")])
-    result = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    errors = [line for line in result.stderr.splitlines() if line.startswith("psph:")]
-    assert result.returncode != 0
-    assert len(errors) == 1 and "SelfGravity" in errors[0] and "one MPI rank" in errors[0], errors
-    assert not (tmp_path / "out").exists()
+@pytest.fixture(scope="module")
+def collapse_two_ranks(tmp_path_factory, ic, run_psph):
+    """The collapse on two MPI ranks (the gravity tree walk across ranks), one thread each."""
+    return run_psph(tmp_path_factory.mktemp("evrard_collapse_2"), ic, ranks=2,
+                    **evrard_params(SOFTENING, "pressure-entropy", time_max=0.6))
+
+
+def test_two_ranks_conserve_energy_and_write_the_direct_potential(collapse, collapse_two_ranks):
+    # Each rank's particles feel its own tree and what the other sent of its tree, every node of
+    # both accepted by the particle's own criterion, so the force (and potential) error is the sum
+    # of two walks' errors of independent sign: sqrt(2) times the one-rank bounds
+    # (test_parallel_gravity_import). The written potential: every particle within sqrt(2) 1e-3
+    # of the direct sum (test_written_potential_is_the_direct_sum's argument), the log's E_pot the
+    # sum over both ranks of m phi / 2. The energy: the leapfrog's 2e-4 ... 4e-4 of |E| and the
+    # tree's 2e-4 ... 1e-3 (test_energy_at_output_times_before_the_bounce) with the tree's part
+    # sqrt(2) times larger: |dE / E| <= 2e-3 still; and the collapse is the one-rank one, E_kin
+    # within 1% at every output time (the two runs' forces differ by sqrt(2) + 1 times the tree's
+    # p50 ~ 1e-3, acting coherently for at most 0.6 t_dyn).
+    snaps = [load_snapshot(p) for p in sorted(collapse_two_ranks.glob("snapshot_*.hdf5"))]
+    times = [s.time for s in snaps]
+    assert times == [load_snapshot(p).time for p in sorted(collapse.glob("snapshot_*.hdf5"))]
+    history = evrard.synchronised_energies(collapse_two_ranks, times)
+    for k, snap in enumerate(snaps):
+        assert evrard.snapshot_energies(snap)[2] == pytest.approx(history["E_pot"][k], rel=1e-12)
+    exact = gravity.direct_potentials(snaps[0].pos, snaps[0].mass, SOFTENING)
+    error = np.abs(snaps[0].potential / exact - 1.0)
+    assert np.max(error) < np.sqrt(2.0) * 1e-3, np.percentile(error, [50, 99, 100])
+    assert evrard.energy_drift(history["E_tot"]) <= 2e-3, history["E_tot"]
+    one = evrard.synchronised_energies(collapse, times)
+    assert history["E_kin"][1:] == pytest.approx(one["E_kin"][1:], rel=1e-2)

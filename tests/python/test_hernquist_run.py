@@ -185,15 +185,21 @@ def test_bad_collisionless_input_is_refused(tmp_path, ic):
 
     from conftest import psph_binary
 
-    def refused(extra, periodic=0):
+    from psph_tools.mpirun import mpirun_command
+
+    def refused(extra, periodic=0, ranks=1):
         param = tmp_path / "bad.param"
         lines = [f"InitCondFile {ic}", f"OutputDir {tmp_path / 'out'}", "TimeMax 1",
                  f"PeriodicBoundariesOn {periodic}", *extra]
         param.write_text("\n".join(lines) + "\n")
-        r = subprocess.run([str(psph_binary()), str(param)], capture_output=True, text=True)
-        assert r.returncode == 2 and not (tmp_path / "out").exists()
-        assert len(r.stderr.strip().splitlines()) == 1, r.stderr
-        return r.stderr
+        cmd = mpirun_command(ranks, [str(psph_binary()), str(param)], direct_single_rank=True)
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        errors = [line for line in r.stderr.splitlines() if line.startswith("psph:")]
+        assert r.returncode != 0 and not (tmp_path / "out").exists()
+        if ranks == 1:  # (mpirun adds lines of its own)
+            assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+        assert len(errors) == 1, r.stderr
+        return errors[0]
 
     assert "SofteningHalo: required with SelfGravity 1" in refused(["SelfGravity 1",
                                                                    "SofteningGas 0.1"])
@@ -201,3 +207,6 @@ def test_bad_collisionless_input_is_refused(tmp_path, ic):
     assert "PeriodicBoundariesOn: the ICs hold 5000 collisionless particles of type 1, which run " \
         "in open boxes only" in refused(["SelfGravity 1", "SofteningHalo 0.1", "PMGridSize 16"],
                                         periodic=1)
+    # Gas self-gravity runs on several ranks; collisionless particles are not distributed yet.
+    assert "which run on one MPI rank only for now" in refused(["SelfGravity 1",
+                                                               "SofteningHalo 0.1"], ranks=2)

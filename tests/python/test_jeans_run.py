@@ -6,13 +6,15 @@ xi_0 sin(k x) along x, k = 2 pi, at rest; G = pi, so that 4 pi G rho = k^2. Line
 displacement grows as xi_0 cosh(gamma t) and the velocity as v_x = xi_0 gamma sinh(gamma t)
 sin(k x), gamma^2 = 4 pi G rho - c_s^2 k^2 (the Jeans dispersion relation, omega^2 = c_s^2 k^2 -
 4 pi G rho; Binney & Tremaine 2008, eq. 5.20). The mode's force is long-range (the mesh's; its
-TSC aliasing at k d / 2 = pi / 16 is 3e-4), the pressure is 1% of gamma^2.
+TSC aliasing at k d / 2 = pi / 16 is 3e-4), the pressure is 1% of gamma^2. The same run on two
+MPI ranks (the gravity tree walk across ranks, docs/gravity.md) grows the mode as one rank does.
 """
 import numpy as np
 import pytest
 
 from ics.gadget_hdf5 import write_ic
 from ics.lattice import cubic_lattice, support_radius
+from psph_tools import evrard
 from psph_tools.snapshot import load_snapshot
 
 N_SIDE, XI0, SOUND_SPEED, G = 16, 0.002, 0.1, np.pi
@@ -20,18 +22,31 @@ K = 2.0 * np.pi
 GROWTH = np.sqrt(4.0 * np.pi * G - (SOUND_SPEED * K) ** 2)
 
 
-@pytest.fixture(scope="module")
-def jeans(tmp_path_factory, run_psph):
-    work = tmp_path_factory.mktemp("jeans")
+def run_jeans(work, run_psph, ranks):
     pos = cubic_lattice(N_SIDE)
     pos[:, 0] = np.mod(pos[:, 0] + XI0 * np.sin(K * pos[:, 0]), 1.0)
     n = pos.shape[0]
     write_ic(work / "ic.hdf5", pos, np.zeros_like(pos), 1.0 / n, SOUND_SPEED**2, 1.0,
              h=support_radius(float(n), 32.0))
-    return run_psph(work, work / "ic.hdf5", threads=2, PeriodicBoundariesOn=1, BoxSize=1.0,
-                    TimeMax=0.3, TimeBetSnapshot=0.1, EquationOfState="isothermal",
-                    IsothermalSoundSpeed=SOUND_SPEED, DesNumNgb=32, SelfGravity=1,
-                    GravityConstantInternal=G, SofteningGas=1.0 / (N_SIDE * 30), PMGridSize=16)
+    return run_psph(work, work / "ic.hdf5", ranks=ranks, threads=2 if ranks == 1 else 1,
+                    PeriodicBoundariesOn=1, BoxSize=1.0, TimeMax=0.3, TimeBetSnapshot=0.1,
+                    EquationOfState="isothermal", IsothermalSoundSpeed=SOUND_SPEED, DesNumNgb=32,
+                    SelfGravity=1, GravityConstantInternal=G, SofteningGas=1.0 / (N_SIDE * 30),
+                    PMGridSize=16)
+
+
+@pytest.fixture(scope="module")
+def jeans(tmp_path_factory, run_psph):
+    return run_jeans(tmp_path_factory.mktemp("jeans"), run_psph, 1)
+
+
+@pytest.fixture(scope="module")
+def jeans_two_ranks(tmp_path_factory, run_psph):
+    return run_jeans(tmp_path_factory.mktemp("jeans_2"), run_psph, 2)
+
+
+def mode_amplitude(snap):
+    return 2.0 * np.mean(snap.vel[:, 0] * np.sin(K * snap.pos[:, 0]))
 
 
 def test_the_mode_grows_at_the_jeans_rate(jeans):
@@ -44,8 +59,36 @@ def test_the_mode_grows_at_the_jeans_rate(jeans):
     # amplitude: within 2% of linear theory at every output.
     for index in (1, 2, 3):
         snap = load_snapshot(jeans / f"snapshot_{index:03d}.hdf5")
-        amplitude = 2.0 * np.mean(snap.vel[:, 0] * np.sin(K * snap.pos[:, 0]))
+        amplitude = mode_amplitude(snap)
         expected = XI0 * GROWTH * np.sinh(GROWTH * snap.time)
         assert amplitude == pytest.approx(expected, rel=0.02), snap.time
         # A plane wave: no transverse motion beyond the TreePM noise on the lattice.
         assert np.sqrt(np.mean(snap.vel[:, 1:] ** 2)) < 1e-3 * expected
+
+
+def test_two_ranks_grow_the_mode_as_one(jeans, jeans_two_ranks):
+    # On two ranks the mesh's field is the one-rank field to roundoff (test_parallel_tree_pm) and
+    # each particle's short-range force differs from the one-rank one by the sum of two tree
+    # errors (test_parallel_gravity_import: rms <= 2 x 2e-3 of the force, as the walks of the
+    # rank's own tree and of the other's imported part each keep to the criterion). The mode's
+    # amplitude is the projection of the velocities, the time integral of the forces, on sin(k x):
+    # by Cauchy-Schwarz a force difference of rms relative 4e-3 changes it by at most 4e-3 of
+    # itself, whatever its pattern; the domain changes nothing else (tests/mpi: the hydro of a
+    # run on several ranks is the serial one's to 1e-10). Measured: 1.4e-15, as the two ranks'
+    # octrees over the periodic cube are made of the one-rank tree's octants (a Peano-Hilbert
+    # half is a union of them) and the short-range walk never accepts the root: each target
+    # decides on the same nodes (the open box's trees, over each rank's bounding box, differ:
+    # test_evrard_run's two-rank run).
+    for index in (1, 2, 3):
+        one = load_snapshot(jeans / f"snapshot_{index:03d}.hdf5")
+        two = load_snapshot(jeans_two_ranks / f"snapshot_{index:03d}.hdf5")
+        assert two.time == one.time
+        assert mode_amplitude(two) == pytest.approx(mode_amplitude(one), rel=4e-3), one.time
+    # The total energy (E_pot summed over the ranks) as well conserved as on one rank: its
+    # change from the start within the one-rank change plus 4e-3 (the force difference above) of
+    # the work done by gravity, E_kin at these times.
+    times = [0.0, 0.1, 0.2, 0.3]
+    one, two = (evrard.synchronised_energies(out, times) for out in (jeans, jeans_two_ranks))
+    for k in (1, 2, 3):
+        drift_one = abs(one["E_tot"][k] - one["E_tot"][0])
+        assert abs(two["E_tot"][k] - two["E_tot"][0]) <= drift_one + 4e-3 * one["E_kin"][k]
