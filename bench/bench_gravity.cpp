@@ -41,17 +41,7 @@ struct Halo {
 
   Halo() {
     std::mt19937_64 rng(1990);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::normal_distribution<double> gauss;
-    // Inverse of M(<r)/M = r^2 / (r + a)^2 (Hernquist 1990, eq. 3), truncated at kCutRadius.
-    const double q_max = kCutRadius / (kCutRadius + 1.0);
-    for (std::size_t i = 0; i < kNumParticles; ++i) {
-      const double q = q_max * std::sqrt(u(rng));
-      const double r = q / (1.0 - q);
-      const std::array<double, 3> d{gauss(rng), gauss(rng), gauss(rng)};
-      const double norm = std::hypot(d[0], d[1], d[2]);
-      for (int a = 0; a < 3; ++a) pos[a].push_back(r * d[a] / norm);
-    }
+    pos = hernquist_positions(kNumParticles, kCutRadius, rng);
     mass.assign(kNumParticles, 1.0 / kNumParticles);
     h.assign(kNumParticles, spline_support_per_plummer_eps * kEps);
     targets = random_targets(kNumParticles, kNumTargets, rng);

@@ -1,9 +1,11 @@
 #pragma once
-// What the gravity benchmarks (bench_gravity.cpp, bench_tree_pm.cpp) share: random targets and
-// the counters of a force evaluation against its reference.
+// What the gravity benchmarks (bench_gravity.cpp, bench_tree_pm.cpp, bench_gravity_import.cpp)
+// share: the Hernquist sphere, random targets and the counters of a force evaluation against its
+// reference.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -16,6 +18,23 @@
 #include "psph/gravity/tree_gravity.hpp"
 
 namespace psph::gravity {
+
+// n positions of a Hernquist (1990) sphere (a = 1) by the inverse of M(<r) / M = r^2 / (r + a)^2
+// (eq. 3), truncated at r_cut, isotropic directions.
+inline Vec3Field hernquist_positions(std::size_t n, double r_cut, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> gauss;
+  const double q_max = r_cut / (r_cut + 1.0);
+  Vec3Field pos;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q = q_max * std::sqrt(u(rng));
+    const double r = q / (1.0 - q);
+    const std::array<double, 3> d{gauss(rng), gauss(rng), gauss(rng)};
+    const double norm = std::hypot(d[0], d[1], d[2]);
+    for (int a = 0; a < 3; ++a) pos[a].push_back(r * d[a] / norm);
+  }
+  return pos;
+}
 
 // `count` distinct particle indices out of n, at random.
 inline std::vector<std::uint32_t> random_targets(std::size_t n, std::size_t count,

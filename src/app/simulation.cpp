@@ -442,7 +442,7 @@ void Simulation::print_progress(double dt, double step_wall, long long active) c
 // Figures of this invocation (a continued run counts from its restart).
 void Simulation::print_summary(double wall, long steps, long long updates) const {
   const DomainCounters c = domain_.totals();
-  const std::array<double, 7> g = gravity_totals();
+  const std::array<double, 8> g = gravity_totals();
   if (!domain_.is_root()) return;
   fmt::print("run summary: steps {}, particle updates {}, wall {:.3f} s, updates per second "
              "{:.4g}\n",
@@ -456,15 +456,16 @@ void Simulation::print_summary(double wall, long steps, long long updates) const
 }
 
 // Over all ranks: the gravity walks, their interactions, then per gravity::ImportCounters the
-// force computations (of all ranks), the nodes, pruned nodes, particles and bytes imported.
-std::array<double, 7> Simulation::gravity_totals() const {
-  std::array<double, 7> g{};
+// force computations (of all ranks), the nodes, pruned nodes, particles and bytes imported and
+// the seconds the imports took.
+std::array<double, 8> Simulation::gravity_totals() const {
+  std::array<double, 8> g{};
   if (!gravity_) return g;
   const gravity::ImportCounters& in = gravity_->imports();
   g = {static_cast<double>(gravity_->walks()), static_cast<double>(gravity_->interactions()),
        static_cast<double>(in.force_computations), static_cast<double>(in.nodes),
        static_cast<double>(in.pruned), static_cast<double>(in.particles),
-       static_cast<double>(in.bytes)};
+       static_cast<double>(in.bytes), in.seconds};
   domain_.sum_each(g);
   return g;
 }
@@ -472,7 +473,7 @@ std::array<double, 7> Simulation::gravity_totals() const {
 // The Domain's counters (all ranks): per halo build the ghosts, per step the bytes sent; with
 // self-gravity per force computation what a rank imported of the others' trees (gravity_totals).
 void Simulation::print_domain_summary(const DomainCounters& c, long run_steps,
-                                      const std::array<double, 7>& g) const {
+                                      const std::array<double, 8>& g) const {
   const auto ranks = static_cast<std::uint64_t>(domain_.num_ranks());
   const double builds = static_cast<double>(c.halo_builds / ranks);
   const double ghosts = builds > 0 ? c.ghosts / builds : 0.0;
@@ -488,10 +489,10 @@ void Simulation::print_domain_summary(const DomainCounters& c, long run_steps,
   if (!gravity_) return;
   const double per = std::max(g[2], 1.0);  // force computations of all ranks
   fmt::print("domain: gravity imports per rank and force computation {:.0f}: nodes {:.0f} "
-             "(pruned {:.0f}), particles {:.0f} (import fraction {:.4f}), bytes {:.0f}\n",
+             "(pruned {:.0f}), particles {:.0f} (import fraction {:.4f}), bytes {:.0f}, {:.4f} s\n",
              g[2] / static_cast<double>(ranks), g[3] / per, g[4] / per, g[5] / per,
              g[5] / per / static_cast<double>(std::max<std::size_t>(total_particles_, 1)),
-             g[6] / per);
+             g[6] / per, g[7] / per);
 }
 
 bool Simulation::finished() const { return stepper_.segment_done() && time_ >= setup_.time_max; }

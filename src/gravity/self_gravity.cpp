@@ -1,6 +1,7 @@
 #include "psph/gravity/self_gravity.hpp"
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -33,6 +34,7 @@ void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
   std::optional<TreeImport> in;
   RemoteSources remote;
   if (ranks_.size() > 1) {
+    const auto start = std::chrono::steady_clock::now();
     const WalkGeometry geometry =
         mesh_ ? WalkGeometry{true, side, force_split(config_.tree_pm, side).cutoff}
               : WalkGeometry{};
@@ -41,9 +43,10 @@ void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
     std::array<double, 1> mass{tree.nodes().empty() ? 0.0 : tree.nodes()[0].mass};
     ranks_.ordered_sum_each(mass);
     remote = {&in->tree, mass[0]};
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     imports_ = {imports_.force_computations + 1, imports_.nodes + in->nodes,
                 imports_.pruned + in->pruned, imports_.particles + in->particles,
-                imports_.bytes + in->bytes};
+                imports_.bytes + in->bytes, imports_.seconds + took.count()};
   }
   const GravityResult r =
       mesh_ ? tree_pm_gravity(*mesh_, tree, config_.options, side,

@@ -144,3 +144,7 @@ def test_two_ranks_conserve_energy_and_write_the_direct_potential(collapse, coll
     assert evrard.energy_drift(history["E_tot"]) <= 2e-3, history["E_tot"]
     one = evrard.synchronised_energies(collapse, times)
     assert history["E_kin"][1:] == pytest.approx(one["E_kin"][1:], rel=1e-2)
+    print(f"two ranks: potential max error {np.max(error):.2e}, energy drift "
+          f"{evrard.energy_drift(history['E_tot']):.2e} (one rank "
+          f"{evrard.energy_drift(one['E_tot']):.2e}), E_kin vs one rank "
+          f"{np.max(np.abs(history['E_kin'][1:] / one['E_kin'][1:] - 1.0)):.1e}")

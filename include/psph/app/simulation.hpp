@@ -79,9 +79,9 @@ class Simulation {
   void print_progress(double dt, double step_wall, long long active) const;
   bool finished() const;  // at TimeMax, every particle synchronised
   void print_summary(double wall, long steps, long long updates) const;
-  std::array<double, 7> gravity_totals() const;
+  std::array<double, 8> gravity_totals() const;
   void print_domain_summary(const DomainCounters& c, long steps,
-                            const std::array<double, 7>& gravity) const;
+                            const std::array<double, 8>& gravity) const;
   std::vector<std::uint32_t> owned_all() const;
   ParticleTotals run_totals() const;  // gas of all ranks and collisionless: count and mass
   GhostSteps ghost_steps(const std::vector<std::uint32_t>& active);

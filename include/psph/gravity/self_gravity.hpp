@@ -28,6 +28,7 @@ class PmMesh;
 struct ImportCounters {
   std::uint64_t force_computations = 0;  // with imports: on several ranks
   std::uint64_t nodes = 0, pruned = 0, particles = 0, bytes = 0;
+  double seconds = 0.0;  // wall time of the boxes, the essential parts and the exchange
 };
 
 class SelfGravity {
