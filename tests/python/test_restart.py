@@ -83,6 +83,13 @@ def evrard_reference(tmp_path_factory, evrard_ic, run_psph):
     return run_psph(tmp_path_factory.mktemp("evrard_reference"), evrard_ic, **EVRARD_PARAMS)
 
 
+@pytest.fixture(scope="module")
+def evrard_reference_2(tmp_path_factory, evrard_ic, run_psph):
+    """The self-gravity run on 2 ranks (the tree walk across ranks)."""
+    return run_psph(tmp_path_factory.mktemp("evrard_reference2"), evrard_ic, ranks=2,
+                    **EVRARD_PARAMS)
+
+
 def write_params(workdir, ic, base=None, **overrides):
     """The parameter file run_psph would write (InitCondFile, OutputDir workdir/out, base:
     PARAMS unless given)."""
@@ -244,6 +251,20 @@ def test_sigkill_of_two_ranks_then_restart_on_two_is_bitwise(tmp_path, sedov_ic,
     assert saved["Step"] % SET_EVERY == 0, context
     restart(param_file, ranks=2)
     assert_same_run(tmp_path / "out", reference_2, context)
+
+
+def test_sigkill_of_two_ranks_with_self_gravity_then_restart_on_two_is_bitwise(
+        tmp_path, evrard_ic, evrard_reference_2, seed):
+    # The gravity tree and what the ranks import of each other's are rebuilt from the restored
+    # particles (in their saved order) at every force computation: nothing of them is saved.
+    rng = random.Random(seed + 8)
+    kill_step = rng.randrange(SET_EVERY + 1, steps_of(evrard_reference_2))
+    context = f"seed {seed}, self-gravity, SIGKILL of 2 ranks after step {kill_step}"
+    param_file = write_params(tmp_path, evrard_ic, EVRARD_PARAMS, RestartEveryNSteps=SET_EVERY)
+    interrupt(start(param_file, ranks=2), kill_step, signal.SIGKILL)
+    assert set_attrs(tmp_path / "out")["NumRanks"] == 2, context
+    restart(param_file, ranks=2)
+    assert_same_run(tmp_path / "out", evrard_reference_2, context)
 
 
 def test_sigusr1_on_two_ranks_then_restart_on_two_is_bitwise(tmp_path, sedov_ic, reference_2,
