@@ -32,22 +32,9 @@ void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
   const std::vector<std::uint32_t> rows = s.rows_of(active, active_c);
   const double side = box_.size[0];
   std::optional<TreeImport> in;
-  RemoteSources remote;
-  if (ranks_.size() > 1) {
-    const auto start = std::chrono::steady_clock::now();
-    const WalkGeometry geometry =
-        mesh_ ? WalkGeometry{true, side, force_split(config_.tree_pm, side).cutoff}
-              : WalkGeometry{};
-    in.emplace(import_tree(ranks_, tree, target_boxes(tree, config_.options, s.old_acc, rows),
-                           config_.options, geometry));
-    std::array<double, 1> mass{tree.nodes().empty() ? 0.0 : tree.nodes()[0].mass};
-    ranks_.ordered_sum_each(mass);
-    remote = {&in->tree, mass[0]};
-    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-    imports_ = {imports_.force_computations + 1, imports_.nodes + in->nodes,
-                imports_.pruned + in->pruned, imports_.particles + in->particles,
-                imports_.bytes + in->bytes, imports_.seconds + took.count()};
-  }
+  if (ranks_.size() > 1) in.emplace(import_for(tree, s.old_acc, rows));
+  const RemoteSources remote = in ? RemoteSources{&in->tree, mass_of_all_ranks(tree)}
+                                  : RemoteSources{};
   const GravityResult r =
       mesh_ ? tree_pm_gravity(*mesh_, tree, config_.options, side,
                               force_split(config_.tree_pm, side), s.pos, s.mass, s.old_acc, rows,
@@ -69,6 +56,29 @@ void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
   }
   interactions_ += r.node_interactions + r.particle_interactions;
   walks_ += rows.size();
+}
+
+// What the other ranks' trees give the targets `rows` of this rank's tree (collective), counted.
+TreeImport SelfGravity::import_for(const GravityTree& tree, std::span<const double> old_acc,
+                                   std::span<const std::uint32_t> rows) {
+  const auto start = std::chrono::steady_clock::now();
+  const double side = box_.size[0];
+  const WalkGeometry geometry =
+      mesh_ ? WalkGeometry{true, side, force_split(config_.tree_pm, side).cutoff} : WalkGeometry{};
+  TreeImport in = import_tree(ranks_, tree, target_boxes(tree, config_.options, old_acc, rows),
+                              config_.options, geometry);
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+  imports_ = {imports_.force_computations + 1, imports_.nodes + in.nodes,
+              imports_.pruned + in.pruned,     imports_.particles + in.particles,
+              imports_.bytes + in.bytes,       imports_.seconds + took.count()};
+  return in;
+}
+
+// The mass of every rank's tree (collective; ordered, so alike on every rank).
+double SelfGravity::mass_of_all_ranks(const GravityTree& tree) const {
+  std::array<double, 1> mass{tree.nodes().empty() ? 0.0 : tree.nodes()[0].mass};
+  ranks_.ordered_sum_each(mass);
+  return mass[0];
 }
 
 double SelfGravity::potential_energy(const Particles& p, std::size_t owned,

@@ -23,6 +23,8 @@
 namespace psph::gravity {
 
 class PmMesh;
+class GravityTree;
+struct TreeImport;
 
 // What the walks imported from other ranks, summed over the force computations (this rank's).
 struct ImportCounters {
@@ -57,6 +59,10 @@ class SelfGravity {
   const ImportCounters& imports() const { return imports_; }
 
  private:
+  TreeImport import_for(const GravityTree& tree, std::span<const double> old_acc,
+                        std::span<const std::uint32_t> rows);
+  double mass_of_all_ranks(const GravityTree& tree) const;
+
   GravityConfig config_;
   Box box_;
   Ranks ranks_;
