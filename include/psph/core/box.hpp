@@ -22,7 +22,9 @@ struct Box {
   double into_box(double x, int axis) const {
     if (!periodic) return x;
     const double L = size[axis];
-    x = std::fmod(x, L);
+    // Within one side of the box (every drift) one subtraction is exact and equals fmod's result;
+    // fmod (exact too) only for positions further out.
+    if (!(x > -L && x < 2.0 * L)) x = std::fmod(x, L);
     return x < 0.0 ? x + L : (x >= L ? x - L : x);
   }
 };
