@@ -36,10 +36,6 @@ void check_particle_types(const params::ParamSet& params, const TypeCounts& coun
                                    "type {}, which run on one MPI rank only for now (the domain "
                                    "does not distribute them); got {} ranks",
                                    params.key_location("SelfGravity"), counts[k], k, num_ranks));
-    if (k > 0 && params.flag("PeriodicBoundariesOn"))
-      throw InputError(fmt::format("{}: PeriodicBoundariesOn: the ICs hold {} collisionless "
-                                   "particles of type {}, which run in open boxes only for now",
-                                   params.key_location("PeriodicBoundariesOn"), counts[k], k));
     if (gravity && !params.has(gravity::softening_keys[k]))
       throw InputError(fmt::format("{}: {}: required with SelfGravity 1: the ICs hold {} "
                                    "particles of type {}",

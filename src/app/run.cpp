@@ -96,6 +96,7 @@ RunEnd run_from_ics(const params::ParamSet& params, Domain& domain) {
                            domain.num_ranks());
       setup = make_run_setup(params, ic);
       check_inside_box(ic.particles, setup.box, ic.file);
+      check_inside_box(ic.collisionless, setup.box, ic.file);
     });
   });
   if (domain.is_root())

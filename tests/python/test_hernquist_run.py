@@ -204,9 +204,10 @@ def test_bad_collisionless_input_is_refused(tmp_path, ic):
     assert "SofteningHalo: required with SelfGravity 1" in refused(["SelfGravity 1",
                                                                    "SofteningGas 0.1"])
     assert "feel gravity only: set SelfGravity 1" in refused([])
-    assert "PeriodicBoundariesOn: the ICs hold 5000 collisionless particles of type 1, which run " \
-        "in open boxes only" in refused(["SelfGravity 1", "SofteningHalo 0.1", "PMGridSize 16"],
-                                        periodic=1)
+    # In a periodic box (allowed, test_jeans_run's cold dust) every particle must lie in it.
+    outside = refused(["SelfGravity 1", "SofteningHalo 0.1", "PMGridSize 16", "BoxSize 1"],
+                      periodic=1)
+    assert "/PartType1/Coordinates: particle ID" in outside and "outside the periodic box" in outside
     # Gas self-gravity runs on several ranks; collisionless particles are not distributed yet.
     assert "which run on one MPI rank only for now" in refused(["SelfGravity 1",
                                                                "SofteningHalo 0.1"], ranks=2)

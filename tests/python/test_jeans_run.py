@@ -8,11 +8,14 @@ sin(k x), gamma^2 = 4 pi G rho - c_s^2 k^2 (the Jeans dispersion relation, omega
 4 pi G rho; Binney & Tremaine 2008, eq. 5.20). The mode's force is long-range (the mesh's; its
 TSC aliasing at k d / 2 = pi / 16 is 3e-4), the pressure is 1% of gamma^2. The same run on two
 MPI ranks (the gravity tree walk across ranks, docs/gravity.md) grows the mode as one rank does.
+The same mode in collisionless particles (PartType1, no gas) is cold dust: gamma^2 = 4 pi G rho.
 """
+import h5py
 import numpy as np
 import pytest
 
 from ics.gadget_hdf5 import write_ic
+from ics.make_hernquist import write_collisionless_ic
 from ics.lattice import cubic_lattice, support_radius
 from psph_tools import evrard
 from psph_tools.snapshot import load_snapshot
@@ -22,9 +25,14 @@ K = 2.0 * np.pi
 GROWTH = np.sqrt(4.0 * np.pi * G - (SOUND_SPEED * K) ** 2)
 
 
-def run_jeans(work, run_psph, ranks):
+def displaced_lattice():
     pos = cubic_lattice(N_SIDE)
     pos[:, 0] = np.mod(pos[:, 0] + XI0 * np.sin(K * pos[:, 0]), 1.0)
+    return pos
+
+
+def run_jeans(work, run_psph, ranks):
+    pos = displaced_lattice()
     n = pos.shape[0]
     write_ic(work / "ic.hdf5", pos, np.zeros_like(pos), 1.0 / n, SOUND_SPEED**2, 1.0,
              h=support_radius(float(n), 32.0))
@@ -43,6 +51,17 @@ def jeans(tmp_path_factory, run_psph):
 @pytest.fixture(scope="module")
 def jeans_two_ranks(tmp_path_factory, run_psph):
     return run_jeans(tmp_path_factory.mktemp("jeans_2"), run_psph, 2)
+
+
+@pytest.fixture(scope="module")
+def cold_dust(tmp_path_factory, run_psph):
+    work = tmp_path_factory.mktemp("dust")
+    pos = displaced_lattice()
+    n = pos.shape[0]
+    write_collisionless_ic(work / "ic.hdf5", pos, np.zeros_like(pos), np.full(n, 1.0 / n), 1.0)
+    return run_psph(work, work / "ic.hdf5", threads=2, PeriodicBoundariesOn=1, BoxSize=1.0,
+                    TimeMax=0.3, TimeBetSnapshot=0.1, SelfGravity=1, GravityConstantInternal=G,
+                    SofteningHalo=1.0 / (N_SIDE * 30), PMGridSize=16)
 
 
 def mode_amplitude(snap):
@@ -92,3 +111,19 @@ def test_two_ranks_grow_the_mode_as_one(jeans, jeans_two_ranks):
     for k in (1, 2, 3):
         drift_one = abs(one["E_tot"][k] - one["E_tot"][0])
         assert abs(two["E_tot"][k] - two["E_tot"][0]) <= drift_one + 4e-3 * one["E_kin"][k]
+
+
+def test_cold_dust_grows_at_the_free_fall_rate(cold_dust):
+    # The collisionless particles' mode (TreePM with them as sources, their own steps) against
+    # linear theory without pressure, gamma = sqrt(4 pi G rho): the lattice's sheet corrections
+    # (O(1%), above), the third-order term (k xi)^2 ~ 2e-3 and KDK's error on their
+    # acceleration-limited steps; within 2% at every output, as for the gas.
+    rate = np.sqrt(4.0 * np.pi * G)
+    for index in (1, 2, 3):
+        with h5py.File(cold_dust / f"snapshot_{index:03d}.hdf5") as f:
+            time = f["Header"].attrs["Time"]
+            x, v = f["PartType1/Coordinates"][:, 0], f["PartType1/Velocities"][...]
+        amplitude = 2.0 * np.mean(v[:, 0] * np.sin(K * x))
+        expected = XI0 * rate * np.sinh(rate * time)
+        assert amplitude == pytest.approx(expected, rel=0.02), time
+        assert np.sqrt(np.mean(v[:, 1:] ** 2)) < 1e-3 * expected

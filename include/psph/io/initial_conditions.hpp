@@ -54,5 +54,7 @@ InitialConditions read_initial_conditions(const std::string& path, MPI_Comm comm
 // For a periodic box, throws psph::InputError naming the first particle ID outside [0, L) and
 // its position; does nothing for an open box.
 void check_inside_box(const Particles& p, const Box& box, const std::string& file);
+// The same for the collisionless particles (the dataset of each one's type).
+void check_inside_box(const Collisionless& c, const Box& box, const std::string& file);
 
 }  // namespace psph
