@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "psph/core/box.hpp"
+
 namespace psph::gravity {
 namespace {
 
@@ -41,12 +43,7 @@ class BoxTest {
   }
 
  private:
-  double wrap(double d) const {
-    if (!g_.periodic) return d;
-    if (d > 0.5 * g_.side) return d - g_.side;
-    if (d < -0.5 * g_.side) return d + g_.side;
-    return d;
-  }
+  double wrap(double d) const { return g_.periodic ? minimum_image(d, g_.side) : d; }
   GravityOptions o_;
   WalkGeometry g_;
 };

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "psph/core/box.hpp"
 #include "psph/core/constants.hpp"
 #include "psph/gravity/force_split.hpp"
 #include "psph/gravity/short_range_terms.hpp"
@@ -39,20 +40,14 @@ std::vector<Wave> half_space_waves(double side, double alpha) {
   return waves;
 }
 
-double wrap(double d, double side) {
-  if (d > 0.5 * side) return d - side;
-  if (d < -0.5 * side) return d + side;
-  return d;
-}
-
 // The real-space sum of target i over every particle's 27 nearest images.
 void add_real(const Vec3Field& pos, std::span<const double> mass, std::span<const double> h,
               double g, double side, double alpha, std::uint32_t i, std::array<double, 4>& f) {
   const double reach2 = (6.0 / alpha) * (6.0 / alpha);
   for (std::size_t j = 0; j < mass.size(); ++j) {
-    const std::array<double, 3> d{wrap(pos[0][i] - pos[0][j], side),
-                                  wrap(pos[1][i] - pos[1][j], side),
-                                  wrap(pos[2][i] - pos[2][j], side)};
+    const std::array<double, 3> d{minimum_image(pos[0][i] - pos[0][j], side),
+                                  minimum_image(pos[1][i] - pos[1][j], side),
+                                  minimum_image(pos[2][i] - pos[2][j], side)};
     for (int n = 0; n < 27; ++n) {
       const std::array<double, 3> e{d[0] + (n / 9 - 1) * side, d[1] + (n / 3 % 3 - 1) * side,
                                     d[2] + (n % 3 - 1) * side};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "psph/core/box.hpp"
 #include "psph/core/constants.hpp"
 #include "psph/gravity/force_split.hpp"
 #include "psph/gravity/short_range_table.hpp"
@@ -18,11 +19,7 @@ struct PeriodicShortRange {
   double side, alpha, cutoff;
   ShortRangeTable factors{alpha * cutoff};  // what the walk meets: u <= alpha r_cut
 
-  double wrap(double d) const {
-    if (d > 0.5 * side) return d - side;
-    if (d < -0.5 * side) return d + side;
-    return d;
-  }
+  double wrap(double d) const { return minimum_image(d, side); }
   std::array<double, 3> offset(const std::array<double, 3>& x,
                                const std::array<double, 3>& s) const {
     return {wrap(x[0] - s[0]), wrap(x[1] - s[1]), wrap(x[2] - s[2])};

@@ -5,6 +5,13 @@
 namespace psph {
 
 // The simulation volume [0, L_x) x [0, L_y) x [0, L_z). Periodic or open; side lengths may differ.
+// Minimum-image separation of d along a periodic side L (|d| < 1.5 L).
+inline double minimum_image(double d, double L) {
+  if (d > 0.5 * L) return d - L;
+  if (d < -0.5 * L) return d + L;
+  return d;
+}
+
 // For an open box, size is the extent used only to build the tree (the particles' bounding box).
 struct Box {
   std::array<double, 3> size{1.0, 1.0, 1.0};
@@ -12,11 +19,7 @@ struct Box {
 
   // Minimum-image separation along one axis (identity for an open box).
   double wrap(double dx, int axis) const {
-    if (!periodic) return dx;
-    const double L = size[axis];
-    if (dx > 0.5 * L) return dx - L;
-    if (dx < -0.5 * L) return dx + L;
-    return dx;
+    return periodic ? minimum_image(dx, size[axis]) : dx;
   }
   // Map a coordinate into [0, L) (identity for an open box).
   double into_box(double x, int axis) const {
