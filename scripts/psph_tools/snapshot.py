@@ -5,6 +5,11 @@ InternalEnergy and, when present, Density, Pressure, Entropy, SmoothingLength, P
 (UnitLength_in_cm, UnitMass_in_g, UnitVelocity_in_cm_per_s; GADGET's defaults when absent, as in
 IC files), the /Parameters attributes and the adiabatic index from /HydroScheme (None when
 absent).
+
+It reads SWIFT's snapshots of the same particles too, for comparisons on one IC: their plural
+field names (InternalEnergies, Densities, Pressures, Entropies, Potentials) and their /Units
+attributes ("Unit length in cgs (U_L)", ...). SWIFT's SmoothingLengths is the kernel's h, not
+the support radius that psph writes, so it is not read (h stays None).
 """
 
 from dataclasses import dataclass, field
@@ -16,6 +21,9 @@ from psph_tools.units import GADGET_UNITS, UnitSystem
 
 OPTIONAL_FIELDS = {"density": "Density", "pressure": "Pressure", "entropy": "Entropy",
                    "h": "SmoothingLength", "potential": "Potential"}
+SWIFT_NAMES = {"InternalEnergy": "InternalEnergies", "Density": "Densities",
+               "Pressure": "Pressures", "Entropy": "Entropies", "Potential": "Potentials"}
+SWIFT_UNITS = ("Unit length in cgs (U_L)", "Unit mass in cgs (U_M)", "Unit time in cgs (U_t)")
 
 
 @dataclass
@@ -59,6 +67,9 @@ def _units(f):
     if "Units" not in f:
         return GADGET_UNITS
     a = f["Units"].attrs
+    if "UnitLength_in_cm" not in a and all(name in a for name in SWIFT_UNITS):
+        length, mass, time = (_scalar(a[name]) for name in SWIFT_UNITS)
+        return UnitSystem(length, mass, length / time)
     return UnitSystem(_scalar(a["UnitLength_in_cm"]), _scalar(a["UnitMass_in_g"]),
                       _scalar(a["UnitVelocity_in_cm_per_s"]))
 
@@ -70,17 +81,26 @@ def _gamma(f):
     return _scalar(f["HydroScheme"].attrs["Adiabatic index"])
 
 
+def _name(gas, name):
+    """name, or SWIFT's name for that field when only it is in the group (None: neither)."""
+    for candidate in (name, SWIFT_NAMES.get(name)):
+        if candidate is not None and candidate in gas:
+            return candidate
+    return None
+
+
 def load_snapshot(path):
     """Read path into a Snapshot (gas only)."""
     with h5py.File(path, "r") as f:
         header, gas = f["Header"].attrs, f["PartType0"]
-        optional = {key: gas[name][...] for key, name in OPTIONAL_FIELDS.items() if name in gas}
+        names = {key: _name(gas, name) for key, name in OPTIONAL_FIELDS.items()}
+        optional = {key: gas[name][...] for key, name in names.items() if name is not None}
         params = {k: _attr_text(v) for k, v in f["Parameters"].attrs.items()} if "Parameters" in f else {}
         return Snapshot(time=_scalar(header["Time"]),
                         box=np.broadcast_to(np.asarray(header["BoxSize"], dtype=float), (3,)).copy(),
                         units=_units(f), ids=gas["ParticleIDs"][...], pos=gas["Coordinates"][...],
                         vel=gas["Velocities"][...], mass=gas["Masses"][...],
-                        u=gas["InternalEnergy"][...], gamma=_gamma(f), parameters=params, **optional)
+                        u=gas[_name(gas, "InternalEnergy") or "InternalEnergy"][...], gamma=_gamma(f), parameters=params, **optional)
 
 
 def choose_gamma(requested, snap, default=5.0 / 3.0):

@@ -44,3 +44,33 @@ def test_snapshot_with_units_fields_and_parameters(tmp_path, write_snapshot):
     np.testing.assert_array_equal(snap.h, [0.1, 0.2])
     assert snap.parameters == {"HydroFormulation": "pressure-entropy"}
     assert snap.gamma == 1.4 and choose_gamma(None, snap) == 1.4 and choose_gamma(5.0 / 3.0, snap) == 5.0 / 3.0
+
+
+def test_swift_names_and_units_read_as_psph_names(tmp_path):
+    """A snapshot in SWIFT's naming (plural fields, /Units as U_L, U_M, U_t) loads with the same
+    arrays and units as psph's names; its SmoothingLengths (h, not psph's support radius) is
+    left out."""
+    rng = np.random.default_rng(2)
+    n = 5
+    fields = {"Coordinates": rng.uniform(size=(n, 3)), "Velocities": rng.normal(size=(n, 3)),
+              "Masses": rng.uniform(1.0, 2.0, n), "ParticleIDs": np.arange(1, n + 1),
+              "InternalEnergies": rng.uniform(size=n), "Densities": rng.uniform(size=n),
+              "Pressures": rng.uniform(size=n), "Entropies": rng.uniform(size=n),
+              "SmoothingLengths": rng.uniform(size=n)}
+    path = tmp_path / "swift.hdf5"
+    with h5py.File(path, "w") as f:
+        f.create_group("Header").attrs.update({"Time": 0.5, "BoxSize": [1.0, 2.0, 3.0]})
+        f.create_group("Units").attrs.update({"Unit length in cgs (U_L)": 3.0e21,
+                                              "Unit mass in cgs (U_M)": 2.0e43,
+                                              "Unit time in cgs (U_t)": 3.0e16})
+        gas = f.create_group("PartType0")
+        for name, values in fields.items():
+            gas[name] = values
+    snap = load_snapshot(path)
+    assert snap.time == 0.5 and snap.h is None and snap.potential is None
+    assert (snap.units.length_cm, snap.units.mass_g) == (3.0e21, 2.0e43)
+    assert abs(snap.units.time_s / 3.0e16 - 1.0) < 4.0 * np.finfo(float).eps  # two roundings
+    for got, name in ((snap.pos, "Coordinates"), (snap.vel, "Velocities"), (snap.u, "InternalEnergies"),
+                      (snap.density, "Densities"), (snap.pressure, "Pressures"),
+                      (snap.entropy, "Entropies")):
+        np.testing.assert_array_equal(got, fields[name])
