@@ -189,12 +189,15 @@ double Simulation::density_within_halo(const std::vector<std::uint32_t>& owned) 
 // The density of `owned`: on a sub-step (the density set, right after the ghosts were drifted
 // or received) only the fields of `owned` go to the ghosts; otherwise (every particle, after
 // kicks or a change of the thermal variable) the ghosts' predicted velocity and thermal variable
-// are refreshed first and every ghost's fields updated. Every rank makes the same choice.
+// (and from it their weights) are refreshed first and every ghost's fields updated. Every rank
+// makes the same choice.
 void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub_step) {
   timers_.time("density", [&] {
-    if (!sub_step)  // the Cullen & Dehnen indicator reads the neighbours' accelerations too
+    if (!sub_step) {  // the Cullen & Dehnen indicator reads the neighbours' accelerations too
       domain_.update_ghosts<double>({&p_.vel_pred[0], &p_.vel_pred[1], &p_.vel_pred[2],
                                      &p_.thermal_pred, &p_.acc[0], &p_.acc[1], &p_.acc[2]});
+      hydro_->update_weights(p_, indices_from(domain_.owned(), p_.size()));
+    }
     density_within_halo(owned);
     // What the density loop writes (alpha: raised by the Cullen & Dehnen indicator).
     const std::initializer_list<std::vector<double>*> fields{

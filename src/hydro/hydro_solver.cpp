@@ -28,6 +28,9 @@ class HydroSolverImpl final : public HydroSolver {
   void predict(Particles& p, std::span<const std::uint32_t> which, double dt) override {
     predict_kernel_sums<Form>(p, which, dt, cfg_);
   }
+  void update_weights(Particles& p, std::span<const std::uint32_t> which) override {
+    compute_weights<Form>(p, cfg_.gas().gamma, which);
+  }
 
  private:
   HydroConfig cfg_;

@@ -35,21 +35,24 @@ void Octree::refit(const Vec3Field& pos, std::span<const double> h, std::span<co
   // Particles of an open box may move beyond the build's extent: the queries' roundoff margin
   // follows. It only decides which nodes are opened, never which particles are reported.
   coordinate_scale_ = scale;
-  // Children follow their parent in depth-first order: a reverse sweep meets them first. The
+  // The leaves' summaries, each from its own particles, in parallel; then the internal nodes:
+  // children follow their parent in depth-first order, so a reverse sweep meets them first. The
   // children are added in the order of the build, so a refit to the build's own arrays gives
   // back the built nodes bit for bit.
   const BuildInput in{{}, mass};
   std::vector<Summary> sums(nodes_.size());
+  const auto num_nodes = static_cast<std::int64_t>(nodes_.size());
+#pragma omp parallel for schedule(static) if (count >= min_parallel_gather)
+  for (std::int64_t i = 0; i < num_nodes; ++i)
+    if (nodes_[i].leaf) sums[i] = summarise_leaf(in, nodes_[i].begin, nodes_[i].end);
   for (auto i = static_cast<std::uint32_t>(nodes_.size()); i-- > 0;) {
     const OctreeNode& node = nodes_[i];
-    Summary s = Summary::empty();
-    if (node.leaf) {
-      s = summarise_leaf(in, node.begin, node.end);
-    } else {
+    if (!node.leaf) {
+      Summary s = Summary::empty();
       for (std::uint32_t c = i + 1; c < node.next; c = nodes_[c].next) s.add(sums[c]);
+      sums[i] = s;
     }
-    store_summary(i, s);
-    sums[i] = s;
+    store_summary(i, sums[i]);
   }
 }
 

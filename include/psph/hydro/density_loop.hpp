@@ -53,14 +53,23 @@ namespace density_detail {
 // rarely grows more than that in one step (drift() predicts it), else the list is re-gathered.
 inline constexpr double search_margin = 1.05;
 
-// x_i of every particle from its predicted thermal state (neighbours need it, active or not).
+}  // namespace density_detail
+
+// x_i of the particles `which` from their predicted thermal state. The density loop needs x_j of
+// every neighbour, active or not: it computes them for its own particles, and the kernel-sum
+// prediction keeps them for the rest (kernel_sum_prediction.hpp), so a step costs what its
+// density set costs (HydroSolver::density says who must refresh what).
 template <class Form>
-void compute_weights(Particles& p, double gamma) {
-  const auto n = static_cast<std::int64_t>(p.size());
+void compute_weights(Particles& p, double gamma, std::span<const std::uint32_t> which) {
+  const auto n = static_cast<std::int64_t>(which.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
-  for (std::int64_t i = 0; i < n; ++i)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = which[k];
     p.weight[i] = Form::volume::weight(p.mass[i], p.thermal_pred[i], gamma);
+  }
 }
+
+namespace density_detail {
 
 // Candidates of particle i within radius: from the block of its leaf chunk while that reaches so
 // far (the same particles in the same order as a tree walk from x_i), else from a walk of its own.
@@ -277,7 +286,7 @@ double chunk_density(Particles& p, const Octree& tree, const HydroConfig& cfg,
 template <class Form, class K, bool Shock>
 double run_density_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
                         std::span<const std::uint32_t> active) {
-  compute_weights<Form>(p, cfg.gas().gamma);
+  compute_weights<Form>(p, cfg.gas().gamma, active);
   const LeafGroups groups = group_by_leaf(tree, active);
   std::optional<HFailure> failure;
   double reach = 0.0;

@@ -17,10 +17,12 @@ class HydroSolver {
  public:
   virtual ~HydroSolver() = default;
 
-  // Density loop (density_loop.hpp) over the active particles: h from the constraint (starting
-  // from p.h), y, ytilde, gradh, density, num_ngb, pressure, sound_speed, div_v, curl_v; weight
-  // for every particle. Reads pos, mass, vel_pred, thermal_pred. Throws RunError if h fails.
-  // Returns the largest radius of its neighbour searches (what a halo must cover).
+  // Density loop (density_loop.hpp) over the active particles: weight, h from the constraint
+  // (starting from p.h), y, ytilde, gradh, density, num_ngb, pressure, sound_speed, div_v,
+  // curl_v. Reads pos, mass, vel_pred, thermal_pred, and the weight of every other particle,
+  // which must describe its thermal_pred: predict() keeps it so; where thermal_pred changed
+  // otherwise (ghosts that received it), call update_weights() first. Throws RunError if h
+  // fails. Returns the largest radius of its neighbour searches (what a halo must cover).
   virtual double density(Particles& p, const Octree& tree, const Box& box,
                        std::span<const std::uint32_t> active) = 0;
   // Force loop (force_loop.hpp) over the active particles: acc, dthermal_dt, vsig_max. Needs the
@@ -32,6 +34,8 @@ class HydroSolver {
   // re-expresses them for a kicked thermal variable (kernel_sum_prediction.hpp). Call after
   // drift() has predicted thermal_pred.
   virtual void predict(Particles& p, std::span<const std::uint32_t> which, double dt) = 0;
+  // The weight x of the particles `which` from their thermal_pred, nothing else.
+  virtual void update_weights(Particles& p, std::span<const std::uint32_t> which) = 0;
 };
 
 // Throws std::invalid_argument for a kernel type that has no implementation, or an equation of
