@@ -56,6 +56,7 @@ gravity::TreePmSettings tree_pm_settings(const params::ParamSet& params, const B
   s.grid = static_cast<int>(params.integer("PMGridSize"));
   s.asmth = params.real("TreePMSplitScale");
   s.rcut = params.real("TreePMCutoff");
+  s.max_rms_displacement = params.real("MaxRMSDisplacementFac");
   if (!(s.asmth * s.rcut <= 0.5 * s.grid))
     throw InputError(fmt::format("{}: PMGridSize: the cut-off TreePMSplitScale x TreePMCutoff = "
                                  "{} cells exceeds half the mesh ({} cells)",

@@ -52,6 +52,8 @@ void write_run(const h5::Location& root, const RestartRun& r) {
   h5::write_attribute(at, "SegmentBegin", r.segment_begin);
   h5::write_attribute(at, "SegmentEnd", r.segment_end);
   write_int64(at, "TimelineTick", r.now);
+  write_int64(at, "PMStepBegin", r.pm_begin);
+  write_int64(at, "PMStepEnd", r.pm_end);
   h5::write_attribute(at, "BoxSize", std::span<const double>(r.box.size));
   h5::write_attribute(at, "PeriodicBox", std::int32_t{r.box.periodic ? 1 : 0});
   write_int64(at, "StartParticleCount", static_cast<std::int64_t>(r.start.count));
@@ -242,6 +244,8 @@ RestartRun read_run(const h5::Location& root) {
   r.segment_begin = read_double(at, "SegmentBegin");
   r.segment_end = read_double(at, "SegmentEnd");
   r.now = read_in_range(at, "TimelineTick", 0, Timeline::ticks);
+  r.pm_begin = read_in_range(at, "PMStepBegin", 0, Timeline::ticks);
+  r.pm_end = read_in_range(at, "PMStepEnd", r.pm_begin, Timeline::ticks);
   r.box = read_box(at);
   r.start.count = read_in_range(at, "StartParticleCount", 0, big);
   r.start.mass = read_double(at, "StartTotalMass");

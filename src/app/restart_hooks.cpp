@@ -29,6 +29,7 @@ Simulation::Simulation(const RunSetup& setup, RestartSet set, Domain& domain)
   if (driving_) driving_->restore(set.run.driving);
   stepper_.restore(Timeline(r.segment_begin, r.segment_end), r.now, std::move(set.steps));
   c_stepper_.restore(std::move(set.collisionless_steps));
+  if (pm_) pm_->restore(r.pm_begin, r.pm_end);
   continued_ = true;
   last_restart_step_ = step_;
   restore_domain(std::move(set.domain), set.tree_build);
@@ -119,6 +120,8 @@ RestartRun Simulation::restart_run() const {
   r.segment_begin = stepper_.timeline().begin();
   r.segment_end = stepper_.timeline().end();
   r.now = stepper_.now();
+  r.pm_begin = pm_ ? pm_->begin() : r.now;
+  r.pm_end = pm_ ? pm_->end() : r.now;
   r.box = setup_.box;
   r.start = start_totals_;
   r.energy_in = energy_in_;

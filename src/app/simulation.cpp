@@ -45,6 +45,18 @@ double next_output_time(const RunSetup& s, int n, double now) {
   return s.time_begin + k * dt > now ? s.time_begin + k * dt : s.time_begin + (k + 1.0) * dt;
 }
 
+// The PM step's criteria (timestep/long_range_stepper.hpp) from the run's settings.
+LongRangeStepConfig long_range_config(const RunSetup& s) {
+  const double side = s.box.size[0];
+  return {.accuracy = s.timestep.accuracy,
+          .split_scale = gravity::force_split(s.gravity.tree_pm, side).split_scale,
+          .displacement = s.gravity.tree_pm.max_rms_displacement,
+          .g = s.gravity.options.g,
+          .volume = side * side * side,
+          .max_dt = s.timestep.max_dt,
+          .min_dt = s.timestep.min_dt};
+}
+
 }  // namespace
 
 Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t total,
@@ -58,6 +70,7 @@ Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t t
       total_particles_(total) {
   if (setup.driving.on()) driving_.emplace(setup.driving, setup.box, setup.time_begin);
   if (setup.gravity.on) gravity_.emplace(setup.gravity, setup.box, domain.ranks());
+  if (setup.gravity.on && setup.box.periodic) pm_.emplace(long_range_config(setup), domain);
 }
 
 Simulation::Simulation(const RunSetup& setup, InitialConditions ic, Domain& domain)
@@ -212,15 +225,19 @@ void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub
 }
 
 // Hydro forces of the gas particles `owned` (with gas), then gravity of those and of the
-// collisionless particles `collisionless`.
+// collisionless particles `collisionless`, with the mesh's field of every particle at the end of
+// a PM step (every particle is active there).
 void Simulation::force_phase(const std::vector<std::uint32_t>& owned,
                              const std::vector<std::uint32_t>& collisionless) {
   if (has_gas())
     timers_.time("force", [&] {
       domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned); });
     });
+  const bool mesh = pm_ && pm_->due(stepper_.now());
   if (gravity_)
-    timers_.time("gravity", [&] { gravity_->add_accelerations(p_, domain_.owned(), owned, c_, collisionless); });
+    timers_.time("gravity", [&] {
+      gravity_->add_accelerations(p_, domain_.owned(), owned, c_, collisionless, mesh);
+    });
   if (driving_)
     timers_.time("driving", [&] {
       driving_->advance_to(time_);
@@ -306,17 +323,22 @@ void Simulation::compute_forces(const std::vector<std::uint32_t>& active,
 // New steps (bins and opening kicks) of the gas and collisionless particles active now. Each set
 // asks for its own bins; with a global step (IndividualTimesteps 0) every particle takes the
 // smallest over both, so the collisionless particles' smallest caps the gas's, and they then take
-// the bin the gas took.
+// the bin the gas took. In TreePM a new PM step opens first where the last one closed, and no bin
+// exceeds the PM step's.
 void Simulation::start_steps(const std::vector<std::uint32_t>& active,
                              const std::vector<std::uint32_t>& active_c) {
   std::vector<int> bins;
+  int pm_bin = Timeline::max_bin;
   timers_.time("timestep", [&] {
+    if (pm_ && !pm_->open())
+      pm_->start(p_, domain_.owned(), c_, stepper_.timeline(), stepper_.now());
+    if (pm_) pm_bin = pm_->bin();
     bins = c_stepper_.requested_bins(c_, active_c, stepper_.timeline(), stepper_.now());
   });
-  const int smallest =
-      bins.empty() ? Timeline::max_bin : *std::min_element(bins.begin(), bins.end());
+  for (int& bin : bins) bin = std::min(bin, pm_bin);
+  const int smallest = bins.empty() ? pm_bin : *std::min_element(bins.begin(), bins.end());
   const bool global = !setup_.timestep.individual;
-  const int gas_bin = start_gas_steps(active, global ? smallest : Timeline::max_bin);
+  const int gas_bin = start_gas_steps(active, global ? smallest : pm_bin);
   if (global) std::fill(bins.begin(), bins.end(), std::min(gas_bin, smallest));
   timers_.time("timestep", [&] {
     c_stepper_.start_steps(c_, active_c, bins, stepper_.timeline(), stepper_.now());
@@ -349,12 +371,14 @@ int Simulation::start_gas_steps(const std::vector<std::uint32_t>& active, int ma
 // its end, where the density fields are recomputed for the kicked state and a snapshot is written.
 void Simulation::begin_segment() {
   stepper_.begin_segment(time_, std::min(next_snapshot_time_, setup_.time_max));
+  if (pm_) pm_->begin_segment();
   start_steps(owned_all(), collisionless_all());
 }
 
 // One synchronisation point: drift (owned particles and ghosts), rebalance, halo and tree,
-// density and forces, closing kicks; at the segment end the density fields of the kicked state;
-// the conservation row, the state check and, unless the segment ends, the new steps.
+// density and forces, closing kicks (at the end of a PM step also the long-range one); at the
+// segment end the density fields of the kicked state; the conservation row, the state check and,
+// unless the segment ends, the new steps.
 void Simulation::step() {
   using clock = std::chrono::steady_clock;
   const auto step_start = clock::now();
@@ -363,15 +387,19 @@ void Simulation::step() {
     domain_.collectively(
         [&] { dt = stepper_.drift_to_next(p_, *hydro_, c_stepper_.next_end()); });
     c_stepper_.drift(c_, dt);
+    if (pm_) pm_->drift(p_, dt);
   });
   time_ = stepper_.time();
   if (has_gas()) rebalance_and_rebuild(refit_tree());
   const std::vector<std::uint32_t> active = stepper_.active(domain_.owned());
   const std::vector<std::uint32_t> active_c = c_stepper_.active(stepper_.now());
+  const bool pm_end = pm_ && pm_->due(stepper_.now());
   compute_forces(active, active_c);
   timers_.time("kick", [&] {
     kicks([&] { stepper_.finish_steps(p_, *hydro_, active); });
     c_stepper_.finish_steps(c_, active_c, stepper_.timeline());
+    if (pm_end) pm_->close(p_, domain_.owned(), c_, stepper_.timeline());
+    else if (pm_) pm_->predict(p_, active, stepper_.timeline(), stepper_.now());
   });
   ++step_;
   const long long active_count =
@@ -406,6 +434,7 @@ void Simulation::write_snapshot() {
     info.evolved = evolved_field(setup_.hydro.formulation).variable;
     info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
     info.write_potential = gravity_.has_value();
+    info.write_long_range = info.write_acceleration && pm_.has_value();
     domain_.collectively([&] {
       psph::write_snapshot(setup_.output_dir / name, p_, domain_.owned(), c_, info,
                            domain_.comm(), setup_.files_per_snapshot);
@@ -422,8 +451,9 @@ void Simulation::write_snapshot() {
 
 void Simulation::log_step(double dt) {
   ConservedTotals local = conserved_totals(p_, setup_.hydro, domain_.owned());
-  add_collisionless_totals(local, c_, c_stepper_.velocities_at(c_, stepper_.timeline(),
-                                                               stepper_.now()));
+  Vec3Field v = c_stepper_.velocities_at(c_, stepper_.timeline(), stepper_.now());
+  if (pm_) pm_->add_to_velocities(v, c_, stepper_.timeline(), stepper_.now());
+  add_collisionless_totals(local, c_, v);
   if (gravity_) local.potential = gravity::SelfGravity::potential_energy(p_, domain_.owned(), c_);
   const ConservedTotals totals = summed_over_ranks(local, domain_);
   if (!domain_.is_root()) return;
@@ -450,8 +480,9 @@ void Simulation::print_summary(double wall, long steps, long long updates) const
   for (const auto& [name, seconds] : timers_.totals())
     fmt::print("  phase {:<10s} {:10.3f} s\n", name, seconds);
   if (gravity_)
-    fmt::print("gravity: particle forces {:.0f}, interactions per force {:.0f}\n", g[0],
-               g[1] / std::max(g[0], 1.0));
+    fmt::print("gravity: particle forces {:.0f}, interactions per force {:.0f}{}\n", g[0],
+               g[1] / std::max(g[0], 1.0),
+               pm_ ? fmt::format(", mesh evaluations {}", gravity_->mesh_evaluations()) : "");
   if (domain_.num_ranks() > 1) print_domain_summary(c, steps, g);
 }
 

@@ -17,10 +17,11 @@ using Scalar = std::vector<double> Particles::*;
 using Vector = Vec3Field Particles::*;
 
 // Particles::for_each_field() visits the fields without naming them: these are their names.
-constexpr std::array<std::pair<Vector, const char*>, 5> vector_names{{
+constexpr std::array<std::pair<Vector, const char*>, 6> vector_names{{
     {&Particles::pos, "pos"}, {&Particles::vel, "vel"}, {&Particles::acc, "acc"},
-    {&Particles::vel_pred, "vel_pred"}, {&Particles::drive_acc, "drive_acc"}}};
-constexpr std::array<std::pair<Scalar, const char*>, 21> scalar_names{{
+    {&Particles::vel_pred, "vel_pred"}, {&Particles::drive_acc, "drive_acc"},
+    {&Particles::acc_pm, "acc_pm"}}};
+constexpr std::array<std::pair<Scalar, const char*>, 22> scalar_names{{
     {&Particles::mass, "mass"}, {&Particles::entropy, "entropy"},
     {&Particles::internal_energy, "internal_energy"}, {&Particles::h, "h"},
     {&Particles::density, "density"}, {&Particles::num_ngb, "num_ngb"},
@@ -30,7 +31,8 @@ constexpr std::array<std::pair<Scalar, const char*>, 21> scalar_names{{
     {&Particles::curl_v, "curl_v"}, {&Particles::alpha, "alpha"},
     {&Particles::dthermal_dt, "dthermal_dt"}, {&Particles::vsig_max, "vsig_max"},
     {&Particles::thermal_pred, "thermal_pred"}, {&Particles::heat_removed, "heat_removed"},
-    {&Particles::potential, "potential"}, {&Particles::grav_acc_old, "grav_acc_old"}}};
+    {&Particles::potential, "potential"}, {&Particles::grav_acc_old, "grav_acc_old"},
+    {&Particles::potential_pm, "potential_pm"}}};
 
 // Fields that must be strictly positive: h, mass, A, u and the predicted A or u.
 constexpr std::array<Scalar, 5> positive_fields{&Particles::h, &Particles::mass,

@@ -8,9 +8,10 @@
 #include "psph/gravity/gravity_sources.hpp"
 #include "psph/gravity/gravity_tree.hpp"
 #include "psph/gravity/pm_mesh.hpp"
+#include "psph/gravity/short_range_gravity.hpp"
 #include "psph/gravity/target_boxes.hpp"
 #include "psph/gravity/tree_import.hpp"
-#include "psph/gravity/tree_pm.hpp"
+#include "psph/gravity/tree_pm.hpp"  // pm_settings
 
 namespace psph::gravity {
 
@@ -25,8 +26,9 @@ SelfGravity::~SelfGravity() = default;
 
 void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
                                     std::span<const std::uint32_t> active, Collisionless& c,
-                                    std::span<const std::uint32_t> active_c) {
+                                    std::span<const std::uint32_t> active_c, bool mesh) {
   const GravitySources s = gravity_sources(p, owned, c, config_.softening);
+  if (mesh && mesh_) store_long_range(s, p, c);
   tree_.build(s.pos, s.support, s.mass, box_);
   const GravityTree tree(tree_, s.pos, s.mass, s.support);
   const std::vector<std::uint32_t> rows = s.rows_of(active, active_c);
@@ -36,26 +38,40 @@ void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
   const RemoteSources remote = in ? RemoteSources{&in->tree, mass_of_all_ranks(tree)}
                                   : RemoteSources{};
   const GravityResult r =
-      mesh_ ? tree_pm_gravity(*mesh_, tree, config_.options, side,
-                              force_split(config_.tree_pm, side), s.pos, s.mass, s.old_acc, rows,
-                              remote)
+      mesh_ ? short_range_gravity(tree, config_.options, side, force_split(config_.tree_pm, side),
+                                  s.old_acc, rows, remote)
             : tree_gravity(tree, config_.options, s.old_acc, rows, remote);
-  const auto record = [&r](std::vector<double>& potential, std::vector<double>& old,
-                           std::uint32_t i, std::size_t k) {
-    potential[i] = r.potential[k];
-    old[i] = std::hypot(r.acc[0][k], r.acc[1][k], r.acc[2][k]);
+  // The whole field: the walk's and the mesh's (zero in an open box), as tree_pm_gravity sums them.
+  const auto record = [&r](auto& q, std::uint32_t i, std::size_t k) {
+    q.potential[i] = r.potential[k] + q.potential_pm[i];
+    q.grav_acc_old[i] = std::hypot(r.acc[0][k] + q.acc_pm[0][i], r.acc[1][k] + q.acc_pm[1][i],
+                                   r.acc[2][k] + q.acc_pm[2][i]);
   };
   for (std::size_t k = 0; k < active.size(); ++k) {  // the gas: added to the hydro acceleration
     for (int a = 0; a < 3; ++a) p.acc[a][active[k]] += r.acc[a][k];
-    record(p.potential, p.grav_acc_old, active[k], k);
+    record(p, active[k], k);
   }
   for (std::size_t k = active.size(); k < rows.size(); ++k) {  // collisionless: gravity alone
     const std::uint32_t i = active_c[k - active.size()];
     for (int a = 0; a < 3; ++a) c.acc[a][i] = r.acc[a][k];
-    record(c.potential, c.grav_acc_old, i, k);
+    record(c, i, k);
   }
   interactions_ += r.node_interactions + r.particle_interactions;
   walks_ += rows.size();
+}
+
+// The mesh's field of every source (collective): the gas's rows, then the collisionless ones.
+void SelfGravity::store_long_range(const GravitySources& s, Particles& p, Collisionless& c) {
+  const GravityResult r = mesh_->field(s.pos, s.mass, config_.options.g);
+  for (std::size_t i = 0; i < s.num_gas; ++i) {
+    for (int a = 0; a < 3; ++a) p.acc_pm[a][i] = r.acc[a][i];
+    p.potential_pm[i] = r.potential[i];
+  }
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    for (int a = 0; a < 3; ++a) c.acc_pm[a][k] = r.acc[a][s.num_gas + k];
+    c.potential_pm[k] = r.potential[s.num_gas + k];
+  }
+  ++mesh_evaluations_;
 }
 
 // What the other ranks' trees give the targets `rows` of this rank's tree (collective), counted.

@@ -38,6 +38,9 @@ const std::array fields{
     SnapshotField{"Potential", "Potentials", &Particles::potential, {0, 2, -2}, 0,
                   "gravitational potential per unit mass, without the self-energy",
                   When::gravity},
+    SnapshotField{"LongRangeAcceleration", "LongRangeAccelerations", &Particles::acc_pm,
+                  {0, 1, -2}, 0, "TreePM mesh part of the acceleration, not in Acceleration",
+                  When::long_range},
 };
 
 const std::array collisionless{
@@ -53,6 +56,9 @@ const std::array collisionless{
     CollisionlessField{"Potential", "Potentials", &Collisionless::potential, {0, 2, -2}, 0,
                        "gravitational potential per unit mass, without the self-energy",
                        CollisionlessField::When::gravity},
+    CollisionlessField{"LongRangeAcceleration", "LongRangeAccelerations", &Collisionless::acc_pm,
+                       {0, 1, -2}, 0, "TreePM mesh part of the acceleration, not in Acceleration",
+                       CollisionlessField::When::long_range},
 };
 
 }  // namespace
@@ -66,6 +72,7 @@ bool SnapshotFieldOf<P>::wanted(const SnapshotInfo& info) const {
     case When::entropy_rate: return rate && info.evolved == ThermalVariable::entropy;
     case When::energy_rate: return rate && info.evolved == ThermalVariable::energy;
     case When::gravity: return info.write_potential;
+    case When::long_range: return info.write_long_range;
   }
   return false;
 }

@@ -322,6 +322,11 @@ void append_gravity(std::vector<Spec>& t) {
                .presence = default_value("4.5"), .min = above(0.0),
                .doc = "The short-range tree walk stops at r_cut = this times r_s (GADGET-2's "
                       "RCUT); r_cut must be at most half the box."});
+  t.push_back({.name = "MaxRMSDisplacementFac", .type = Type::real, .unit = "split scales",
+               .presence = default_value("0.2"), .min = above(0.0),
+               .doc = "TreePM's long-range (PM) step: the mass-weighted rms velocity about the "
+                      "mean times the step is at most this times r_s (GADGET-2's "
+                      "MaxRMSDisplacementFac; docs/gravity.md, \"Time integration\")."});
 }
 
 std::vector<Spec> build_registry() {

@@ -56,7 +56,8 @@ RUN_TIMEOUT_S = 1200
 
 
 def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params):
-    """Run psph on `ic` with the given parameters (Key=value) in workdir; returns the output dir.
+    """Run psph on `ic` with the given parameters (Key=value) in workdir; returns the output dir
+    (its standard output is kept in workdir/psph.out).
 
     Raises AssertionError with psph's stderr if the run fails or is not done within timeout
     seconds (then it is killed).
@@ -79,6 +80,7 @@ def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params):
     except subprocess.TimeoutExpired as e:
         raise AssertionError(f"psph still running after {timeout} s (hung?):\n{e.stderr}") from e
     assert result.returncode == 0, f"psph failed ({result.returncode}):\n{result.stderr}"
+    (workdir / "psph.out").write_text(result.stdout)  # the progress lines and the run summary
     return out
 
 

@@ -195,6 +195,9 @@ TEST(TreePmParams, DefaultsAndRefusals) {
   EXPECT_EQ(c.tree_pm.asmth, 1.25);
   EXPECT_EQ(c.tree_pm.rcut, 4.5);
   EXPECT_EQ(c.tree_pm.assignment, MassAssignment::tsc);
+  EXPECT_EQ(c.tree_pm.max_rms_displacement, 0.2);  // MaxRMSDisplacementFac, GADGET-2's default
+  EXPECT_EQ(config("PMGridSize 32\nMaxRMSDisplacementFac 0.1\n", cube).tree_pm.max_rms_displacement,
+            0.1);
   EXPECT_NEAR(force_split(c.tree_pm, 2.0).split_scale, 1.25 * 2.0 / 32, 1e-15);
   EXPECT_THROW(config("PMGridSize 32\n", Box{{2.0, 2.0, 1.0}, true}), InputError);
   EXPECT_THROW(config("PMGridSize 10\n", cube), InputError);  // 5.625 cells > 5

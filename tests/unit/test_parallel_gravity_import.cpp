@@ -139,7 +139,9 @@ std::array<GravityResult, 2> two_forces(Particles& p, SelfGravity& gravity) {
   for (GravityResult& r : out) {
     for (auto& a : p.acc) std::fill(a.begin(), a.end(), 0.0);
     gravity.add_accelerations(p, p.size(), all, none, {});
-    r.acc = p.acc;
+    r.acc = p.acc;  // the walk's, plus in a periodic box the mesh's (zero in an open one)
+    for (int a = 0; a < 3; ++a)
+      for (std::size_t i = 0; i < p.size(); ++i) r.acc[a][i] += p.acc_pm[a][i];
     r.potential = p.potential;
   }
   return out;

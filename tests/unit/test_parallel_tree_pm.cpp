@@ -234,9 +234,11 @@ TEST(TreePm, MatchesEwaldSummationAtTheDefaults) {
   EXPECT_LT(phi, 2e-3 * scale);
 }
 
-// SelfGravity's field is TreePM's (tested against Ewald above), bitwise: its first force with the
-// geometric criterion, the next with the relative one from the first's |a|; a step with half the
-// particles active leaves the others untouched.
+// SelfGravity's field is TreePM's (tested against Ewald above), bitwise: the walk's part in acc,
+// the mesh's in acc_pm, their sum tree_pm_gravity's; its first force with the geometric
+// criterion, the next with the relative one from the first's |a|. A force computation without
+// the mesh (inside a PM step, timestep/long_range_stepper.hpp) leaves acc_pm, potential_pm and
+// the inactive particles untouched and adds the stored potential_pm to the active ones' phi.
 TEST(SelfGravityPeriodic, AddsTheTreePmFieldToTheActiveParticlesOnly) {
   const Sources s = random_cube(2000, 0.002, 14);
   Particles p;
@@ -257,26 +259,43 @@ TEST(SelfGravityPeriodic, AddsTheTreePmFieldToTheActiveParticlesOnly) {
   const GravityTree tree(octree, s.pos, s.mass, s.h);
   PmMesh mesh(pm_settings(c.tree_pm, 1.0), MPI_COMM_SELF);
   std::vector<double> old(p.size(), 0.0);
-  Collisionless none;  // gas only: TreePM runs the gas alone
+  Collisionless none;  // gas only
   for (int pass = 0; pass < 2; ++pass) {
     for (auto& a : p.acc) std::fill(a.begin(), a.end(), 0.0);
-    gravity.add_accelerations(p, p.size(), all, none, {});
+    gravity.add_accelerations(p, p.size(), all, none, {}, true);
     const GravityResult r = tree_pm_gravity(mesh, tree, c.options, 1.0,
                                             force_split(c.tree_pm, 1.0), s.pos, s.mass, old, all);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      for (int a = 0; a < 3; ++a) ASSERT_EQ(p.acc[a][i], r.acc[a][i]) << pass << " " << i;
+      for (int a = 0; a < 3; ++a)
+        ASSERT_EQ(p.acc[a][i] + p.acc_pm[a][i], r.acc[a][i]) << pass << " " << i;
       ASSERT_EQ(p.potential[i], r.potential[i]);
       old[i] = magnitude(r, i);
       ASSERT_EQ(p.grav_acc_old[i], old[i]);
     }
   }
-  const Vec3Field before = p.acc;
+  EXPECT_EQ(gravity.mesh_evaluations(), 2u);
+  for (auto& a : p.acc_pm) std::fill(a.begin(), a.end(), 0.25);  // marks: no mesh may write them
+  std::fill(p.potential_pm.begin(), p.potential_pm.end(), 0.5);
+  const Particles before = p;
   std::vector<std::uint32_t> even;
   for (std::uint32_t i = 0; i < p.size(); i += 2) even.push_back(i);
-  gravity.add_accelerations(p, p.size(), even, none, {});
-  for (std::uint32_t i = 1; i < p.size(); i += 2)
-    for (int a = 0; a < 3; ++a) EXPECT_EQ(p.acc[a][i], before[a][i]);
-  EXPECT_NE(p.acc[0][0], before[0][0]);
+  gravity.add_accelerations(p, p.size(), even, none, {}, false);
+  EXPECT_EQ(gravity.mesh_evaluations(), 2u);
+  const GravityResult walk = short_range_gravity(tree, c.options, 1.0,
+                                                 force_split(c.tree_pm, 1.0), old, even);
+  for (std::size_t k = 0; k < even.size(); ++k) {
+    const std::uint32_t i = even[k];
+    for (int a = 0; a < 3; ++a) ASSERT_EQ(p.acc[a][i], before.acc[a][i] + walk.acc[a][k]);
+    ASSERT_EQ(p.potential[i], walk.potential[k] + 0.5);
+  }
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (int a = 0; a < 3; ++a) ASSERT_EQ(p.acc_pm[a][i], 0.25);
+    ASSERT_EQ(p.potential_pm[i], 0.5);
+    if (i % 2 == 1) {
+      for (int a = 0; a < 3; ++a) ASSERT_EQ(p.acc[a][i], before.acc[a][i]);
+      ASSERT_EQ(p.potential[i], before.potential[i]);
+    }
+  }
 }
 
 }  // namespace

@@ -87,6 +87,8 @@ TEST_F(RestartFile, RoundTripIsBitwise) {
   EXPECT_EQ(got.segment_begin, want.segment_begin);
   EXPECT_EQ(got.segment_end, want.segment_end);
   EXPECT_EQ(got.now, want.now);
+  EXPECT_EQ(got.pm_begin, want.pm_begin);
+  EXPECT_EQ(got.pm_end, want.pm_end);
   EXPECT_EQ(got.box.size, want.box.size);
   EXPECT_EQ(got.box.periodic, want.box.periodic);
   EXPECT_EQ(got.start.count, want.start.count);
@@ -151,6 +153,12 @@ TEST_F(RestartFile, MissingAttribute) {
   H5Adelete_by_name(f, "Run", "TimelineTick", H5P_DEFAULT);
   H5Fclose(f);
   expect_error("/Run attribute TimelineTick: missing");
+}
+
+TEST_F(RestartFile, PmStepEndingBeforeItBegins) {
+  write();
+  set_int_attribute(file_, "Run", "PMStepEnd", 5);  // the sample's step begins at ticks - 4
+  expect_error("/Run attribute PMStepEnd: 5 outside [");
 }
 
 TEST_F(RestartFile, ChecksumOfOtherKeys) {

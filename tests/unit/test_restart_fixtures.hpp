@@ -91,6 +91,8 @@ inline RestartRun sample_run(const Particles& all) {
   r.segment_begin = 0.01;
   r.segment_end = 0.0204541;
   r.now = Timeline::ticks - 3;
+  r.pm_begin = Timeline::ticks - 4;  // inside a PM step of 4 ticks
+  r.pm_end = Timeline::ticks;
   r.box = Box{{6.0, 5.5, 0.1}, true};
   r.start = particle_totals(all);
   return r;

@@ -4,7 +4,8 @@
 //               TotalMass, PhysicsKeys, PhysicsKeysChecksum (attributes)
 //   /Run        Time, Step, SnapshotNumber, NextSnapshotTime, ParticleUpdates, SegmentBegin,
 //               SegmentEnd, TimelineTick, BoxSize, PeriodicBox, StartParticleCount,
-//               StartTotalMass, EnergyIn, EnergyOut (attributes); DrivingState (uint64 words of the
+//               StartTotalMass, EnergyIn, EnergyOut, PMStepBegin, PMStepEnd (attributes; the
+//               TreePM step's ticks, both TimelineTick between steps); DrivingState (uint64 words of the
 //               turbulence driving's state, DrivingStateBytes long; only with driving)
 //   /Particles  one rank-1 dataset per name of Particles::field_names ("id", "pos.x", ...): the
 //               particles the rank owns, in their array order (float64; id uint64)
@@ -43,8 +44,8 @@ namespace psph {
 // Bumped whenever the layout or the meaning of any saved value changes; a set of another
 // version is refused.
 // 2: ghosts and domain state; 3: driving, /Tree; 4: EnergyOut, the heat_removed field;
-// 5: /Collisionless
-inline constexpr int restart_format_version = 5;
+// 5: /Collisionless; 6: acc_pm, potential_pm (fields of both), PMStepBegin, PMStepEnd
+inline constexpr int restart_format_version = 6;
 
 struct RestartHeader {
   int format_version = restart_format_version;
@@ -67,6 +68,7 @@ struct RestartRun {
   long long particle_updates = 0;
   double segment_begin = 0.0, segment_end = 0.0;  // the stepper's Timeline
   Tick now = 0;                                   // its current tick
+  Tick pm_begin = 0, pm_end = 0;  // TreePM's current long-range step (long_range_stepper.hpp)
   Box box;
   ParticleTotals start;  // at the start of the run, what check_particle_totals compares with
   double energy_in = 0.0;           // the driving work so far (conservation E_in)

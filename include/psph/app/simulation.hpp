@@ -23,6 +23,7 @@
 #include "psph/hydro/hydro_solver.hpp"
 #include "psph/timestep/collisionless_stepper.hpp"
 #include "psph/timestep/hierarchical_stepper.hpp"
+#include "psph/timestep/long_range_stepper.hpp"
 #include "psph/tree/octree.hpp"
 #include "psph/turbulence/driving_work.hpp"
 #include "psph/turbulence/turbulence_driving.hpp"
@@ -118,6 +119,7 @@ class Simulation {
   bool continued_ = false;       // built from a restart set
   std::optional<TurbulenceDriving> driving_;  // TurbDriveAcceleration > 0
   std::optional<gravity::SelfGravity> gravity_;  // SelfGravity 1
+  std::optional<LongRangeStepper> pm_;           // SelfGravity 1 in a periodic box: TreePM's PM step
   DrivingWork kick_work_;
   double energy_in_ = 0.0;       // driving work of the run, all ranks (conservation E_in)
   double energy_out_ = 0.0;      // heat an isothermal gas removed, all ranks (E_out)

@@ -20,9 +20,11 @@ struct Collisionless {
   std::vector<std::uint8_t> type;  // GADGET particle type, 1..5
   Vec3Field pos, vel;
   std::vector<double> mass;
-  Vec3Field acc;                     // gravitational acceleration of the last force computation
+  Vec3Field acc;  // gravitational acceleration of the last force computation (TreePM: short range)
   std::vector<double> potential;     // phi then, without the self-energy
-  std::vector<double> grav_acc_old;  // |acc| then: the relative opening criterion's |a_old|
+  std::vector<double> grav_acc_old;  // |acc + acc_pm| then: the relative criterion's |a_old|
+  Vec3Field acc_pm;                  // TreePM: the mesh's field of the last PM step (Particles)
+  std::vector<double> potential_pm;  // its part of potential
 
   std::size_t size() const { return id.size(); }
 
@@ -30,18 +32,19 @@ struct Collisionless {
   void for_each_field(F&& f) {
     f(id);
     f(type);
-    for (auto* v : {&pos, &vel, &acc})
+    for (auto* v : {&pos, &vel, &acc, &acc_pm})
       for (auto& c : *v) f(c);
-    for (auto* s : {&mass, &potential, &grav_acc_old}) f(*s);
+    for (auto* s : {&mass, &potential, &grav_acc_old, &potential_pm}) f(*s);
   }
   template <class F>
   void for_each_field(F&& f) const {
     const_cast<Collisionless&>(*this).for_each_field(
         [&f](auto& field) { f(std::as_const(field)); });
   }
-  static constexpr std::array<const char*, 14> field_names{
-      "id",    "type",  "pos.x", "pos.y", "pos.z", "vel.x",     "vel.y",
-      "vel.z", "acc.x", "acc.y", "acc.z", "mass",  "potential", "grav_acc_old"};
+  static constexpr std::array<const char*, 18> field_names{
+      "id",       "type",     "pos.x",    "pos.y", "pos.z",     "vel.x",
+      "vel.y",    "vel.z",    "acc.x",    "acc.y", "acc.z",     "acc_pm.x",
+      "acc_pm.y", "acc_pm.z", "mass",     "potential", "grav_acc_old", "potential_pm"};
 
   void resize(std::size_t n) {
     for_each_field([n](auto& field) { field.resize(n); });

@@ -46,6 +46,10 @@ struct Particles {
   // --- self-gravity (zero without it; gravity/self_gravity.hpp) ---
   std::vector<double> potential;     // phi_i of the last force computation, without self-energy
   std::vector<double> grav_acc_old;  // |a_grav| then: the relative opening criterion's |a_old|
+  // TreePM in a periodic box: the mesh's long-range field of the last PM step (zero otherwise),
+  // kicked at the PM steps' ends (timestep/long_range_stepper.hpp); acc holds the rest.
+  Vec3Field acc_pm;
+  std::vector<double> potential_pm;  // its part of potential
 
   // --- leapfrog predictions at the current drift time (read by the density and force loops) ---
   Vec3Field vel_pred;                // predicted velocity
@@ -56,12 +60,12 @@ struct Particles {
   template <class F>
   void for_each_field(F&& f) {
     f(id);
-    for (auto* v : {&pos, &vel, &acc, &vel_pred, &drive_acc})
+    for (auto* v : {&pos, &vel, &acc, &vel_pred, &drive_acc, &acc_pm})
       for (auto& c : *v) f(c);
     for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
                     &ytilde, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
                     &dthermal_dt, &vsig_max, &thermal_pred, &heat_removed, &potential,
-                    &grav_acc_old})
+                    &grav_acc_old, &potential_pm})
       f(*s);
   }
   // The same visit, read-only (restart files, checks).
@@ -71,14 +75,14 @@ struct Particles {
   }
   // The name of each array for_each_field() visits, in its order; vector fields per component.
   // A new field needs its name here too (restart files; test_restart_file checks the list).
-  static constexpr std::array<const char*, 37> field_names{
+  static constexpr std::array<const char*, 41> field_names{
       "id",
       "pos.x", "pos.y", "pos.z", "vel.x", "vel.y", "vel.z",
       "acc.x", "acc.y", "acc.z", "vel_pred.x", "vel_pred.y", "vel_pred.z",
-      "drive_acc.x", "drive_acc.y", "drive_acc.z",
+      "drive_acc.x", "drive_acc.y", "drive_acc.z", "acc_pm.x", "acc_pm.y", "acc_pm.z",
       "mass", "entropy", "internal_energy", "h", "density", "num_ngb", "weight", "y", "ytilde",
       "gradh", "pressure", "sound_speed", "div_v", "curl_v", "alpha", "dthermal_dt", "vsig_max",
-      "thermal_pred", "heat_removed", "potential", "grav_acc_old"};
+      "thermal_pred", "heat_removed", "potential", "grav_acc_old", "potential_pm"};
 
   void resize(std::size_t n) {
     for_each_field([n](auto& field) { field.resize(n); });

@@ -5,9 +5,10 @@
 // what the other ranks sent of their trees for this rank's targets (tree_import.hpp). A gas
 // particle's gravitational acceleration is added to the hydro acceleration, a collisionless
 // particle's is its whole acceleration; the potential and |a_grav| (the relative criterion's old
-// acceleration for the next walk) are kept in Particles and Collisionless. In a periodic box (gas
-// only) the walk is TreePM's short-range one and the mesh's long-range field (recomputed at every
-// force computation, over the ranks' slabs, tree_pm.hpp) is added.
+// acceleration for the next walk) are kept in Particles and Collisionless. In a periodic box the
+// walk is TreePM's short-range one; the mesh's long-range field (over the ranks' slabs,
+// pm_mesh.hpp) is computed only on the PM steps (timestep/long_range_stepper.hpp), for every
+// particle, and kept apart in acc_pm and potential_pm.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -24,6 +25,7 @@ namespace psph::gravity {
 
 class PmMesh;
 class GravityTree;
+struct GravitySources;
 struct TreeImport;
 
 // What the walks imported from other ranks, summed over the force computations (this rank's).
@@ -43,11 +45,14 @@ class SelfGravity {
 
   // Sources: the gas particles [0, owned) of p (behind them: ghosts, not sources) and every one
   // of c, on every rank. For each of `active` (gas): acc += a_grav, for each of `active_c`
-  // (collisionless): acc = a_grav; for both potential = phi and grav_acc_old = |a_grav|. A
+  // (collisionless): acc = a_grav, a_grav the tree's field (TreePM: its short-range part); for
+  // both potential = phi + potential_pm and grav_acc_old = |a_grav + acc_pm| (the whole field). A
   // particle with grav_acc_old 0 (no earlier force) is walked with the geometric criterion
-  // ErrTolTheta, as GADGET-2's first force. Collective over the ranks.
+  // ErrTolTheta, as GADGET-2's first force. With mesh (periodic boxes, on a PM step) the mesh's
+  // field of every particle is first stored in acc_pm and potential_pm. Collective over the ranks.
   void add_accelerations(Particles& p, std::size_t owned, std::span<const std::uint32_t> active,
-                         Collisionless& c, std::span<const std::uint32_t> active_c);
+                         Collisionless& c, std::span<const std::uint32_t> active_c,
+                         bool mesh = true);
   // The potential energy sum m_i phi_i / 2 of the gas [0, owned) and then of c, summed in index
   // order (pairs counted once; exact when every particle's potential is of the current
   // positions: after a force computation of all of them, as at every synchronisation point).
@@ -56,19 +61,21 @@ class SelfGravity {
   // (particle forces).
   std::uint64_t interactions() const { return interactions_; }
   std::uint64_t walks() const { return walks_; }
+  std::uint64_t mesh_evaluations() const { return mesh_evaluations_; }
   const ImportCounters& imports() const { return imports_; }
 
  private:
   TreeImport import_for(const GravityTree& tree, std::span<const double> old_acc,
                         std::span<const std::uint32_t> rows);
   double mass_of_all_ranks(const GravityTree& tree) const;
+  void store_long_range(const GravitySources& s, Particles& p, Collisionless& c);
 
   GravityConfig config_;
   Box box_;
   Ranks ranks_;
   Octree tree_{gravity_leaf_size};
   std::unique_ptr<PmMesh> mesh_;  // periodic boxes: TreePM's mesh, over the ranks' slabs
-  std::uint64_t interactions_ = 0, walks_ = 0;
+  std::uint64_t interactions_ = 0, walks_ = 0, mesh_evaluations_ = 0;
   ImportCounters imports_;
 };
 

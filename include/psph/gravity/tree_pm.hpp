@@ -17,9 +17,11 @@ inline PmSettings pm_settings(const TreePmSettings& s, double side) {
   return {s.grid, side, force_split(s, side).split_scale, s.assignment, s.interlace};
 }
 
-// The targets' TreePM field. The tree is over this rank's pos, mass and supports in that order
-// (GravityTree), remote the other ranks' sources (none on one rank); the mesh, over the same box,
-// spans the ranks (collective). Rows follow targets.
+// The targets' whole TreePM field, mesh and walk summed (the benches' and tests' field; the run
+// keeps the two apart, kicking the mesh's on the PM step: self_gravity.hpp). The tree is over
+// this rank's pos, mass and supports in that order (GravityTree), remote the other ranks'
+// sources (none on one rank); the mesh, over the same box, spans the ranks (collective). Rows
+// follow targets.
 GravityResult tree_pm_gravity(PmMesh& mesh, const GravityTree& tree,
                               const GravityOptions& options, double side,
                               const ForceSplit& split, const Vec3Field& pos,

@@ -1,6 +1,7 @@
 #pragma once
 // TreePM's run settings: the mesh (PMGridSize), the split at r_s = ASMTH L / PMGridSize and the
-// cut-off r_cut = RCUT r_s, GADGET-2's parameters and defaults (docs/gravity.md).
+// cut-off r_cut = RCUT r_s, and the PM step's MaxRMSDisplacementFac, GADGET-2's parameters and
+// defaults (docs/gravity.md).
 #include "psph/gravity/force_split.hpp"
 #include "psph/gravity/mass_assignment.hpp"
 
@@ -12,6 +13,7 @@ struct TreePmSettings {
   double rcut = 4.5;         // TreePMCutoff: r_cut in units of r_s
   MassAssignment assignment = MassAssignment::tsc;
   bool interlace = true;     // two meshes half a cell apart (pm_mesh.hpp)
+  double max_rms_displacement = 0.2;  // MaxRMSDisplacementFac of the PM step, in units of r_s
 };
 
 inline ForceSplit force_split(const TreePmSettings& s, double side) {

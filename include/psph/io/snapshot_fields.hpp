@@ -20,7 +20,7 @@ struct SnapshotFieldOf {
   using Ids = std::vector<std::uint64_t> P::*;
   using Scalars = std::vector<double> P::*;
   using Vectors = Vec3Field P::*;  // written as (N, 3)
-  enum class When { always, acceleration, entropy_rate, energy_rate, gravity };
+  enum class When { always, acceleration, entropy_rate, energy_rate, gravity, long_range };
 
   const char* gadget_name;
   const char* swift_name;
@@ -45,8 +45,9 @@ using SnapshotField = SnapshotFieldOf<Particles>;
 using CollisionlessField = SnapshotFieldOf<Collisionless>;
 
 std::span<const SnapshotField> snapshot_fields();
-// Coordinates, Velocities, ParticleIDs, Masses, Acceleration (OutputAccelerations 1) and Potential
-// (SelfGravity 1), with the units and names of the gas's datasets.
+// Coordinates, Velocities, ParticleIDs, Masses, Acceleration (OutputAccelerations 1; with TreePM
+// also LongRangeAcceleration) and Potential (SelfGravity 1), with the units and names of the
+// gas's datasets.
 std::span<const CollisionlessField> collisionless_fields();
 
 }  // namespace psph

@@ -29,6 +29,7 @@ struct SnapshotInfo {
   bool write_acceleration = false;
   bool write_thermal_rate = false;
   bool write_potential = false;  // PartType0 Potential (self-gravity)
+  bool write_long_range = false;  // LongRangeAcceleration (OutputAccelerations 1, TreePM)
 };
 
 }  // namespace psph

@@ -60,9 +60,9 @@ class HierarchicalStepper {
 
   // New steps for the particles `active` now (their forces just computed; the tree built at
   // the current positions with h refreshed): requested bins, limiter, opening half kicks and the
-  // wake-ups of slow neighbours. No bin exceeds max_bin (with a global step, the collisionless
-  // particles' smallest: collisionless_stepper.hpp). Throws RunError for a step below
-  // MinSizeTimestep or one tick.
+  // wake-ups of slow neighbours. No bin exceeds max_bin (TreePM's PM step, long_range_stepper.hpp;
+  // with a global step, the collisionless particles' smallest: collisionless_stepper.hpp).
+  // Throws RunError for a step below MinSizeTimestep or one tick.
   void start_steps(Particles& p, const Octree& tree, std::span<const std::uint32_t> active,
                    GhostSteps ghosts = {}, int max_bin = Timeline::max_bin);
   // Drifts every particle of p (no ghosts) to the next synchronisation point of all ranks, the
