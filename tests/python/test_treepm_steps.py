@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from psph_tools import evrard
-from test_restart import interrupt, restart, start, write_params
+from test_restart import interrupt, restart, set_attrs, start, write_params
 
 N_SIDE, XI0, G = 16, 0.002, np.pi
 K = 2.0 * np.pi
@@ -178,17 +178,24 @@ def group_data(path):
 
 
 def test_sigkill_inside_a_pm_step_then_restart_is_bitwise(tmp_path, dust_ic, split):
-    # A set written every 5 steps: inside a PM step (type 2's steps), so the set carries the
-    # open PM step, acc_pm and potential_pm; the continued run is the uninterrupted one.
+    # Sets every 5 steps; killed 1-4 steps after a set written inside a PM step (a step of type
+    # 2 alone), so the set carries the open PM step, acc_pm and potential_pm, and the run
+    # continued from it must be the uninterrupted one bit for bit.
     seed = random.randrange(1 << 30)
-    steps = len(progress(split)[0])
-    kill_step = random.Random(seed).randrange(6, steps)
-    context = f"seed {seed}, SIGKILL after step {kill_step}"
+    rng = random.Random(seed)
+    active = progress(split)[0]
+    inside = [k for k in range(5, len(active) - 4, 5) if active[k - 1] != N_SIDE**3]
+    saved = rng.choice(inside)
+    kill_step = saved + rng.randrange(1, 5)
+    context = f"seed {seed}, set of step {saved}, SIGKILL after step {kill_step}"
     param_file = write_params(tmp_path, dust_ic, PARAMS, RestartEveryNSteps=5)
     status, _ = interrupt(start(param_file), kill_step, signal.SIGKILL)
     assert status == -signal.SIGKILL, context
-    restart(param_file)
     out = tmp_path / "out"
+    attrs = set_attrs(out)
+    assert attrs["Step"] == saved, context
+    assert attrs["PMStepBegin"] < attrs["TimelineTick"] < attrs["PMStepEnd"], context
+    restart(param_file)
     for index in range(len(TIMES) + 1):
         name = f"snapshot_{index:03d}.hdf5"
         got, want = group_data(out / name), group_data(split / name)
