@@ -49,7 +49,8 @@ void append_run_control(std::vector<Spec>& t) {
                .doc = "Interval between snapshots; 0: snapshots only at TimeBegin and TimeMax."});
   t.push_back({.name = "MaxSizeTimestep", .type = Type::real, .unit = "internal time",
                .presence = optional("TimeMax - TimeBegin"), .min = above(0.0),
-               .doc = "Largest timestep any particle may take."});
+               .doc = "Largest timestep any particle may take, and TreePM's long-range (PM) "
+                      "step (docs/gravity.md)."});
   t.push_back({.name = "MinSizeTimestep", .type = Type::real, .unit = "internal time",
                .presence = default_value("0"), .min = at_least(0.0),
                .doc = "The run stops with an error if a particle needs a timestep below this."});

@@ -76,10 +76,12 @@ def test_the_mode_grows_at_the_jeans_rate(jeans):
     # (alpha ~ 0.1 reached by the compression, a viscous acceleration ~1% of gravity's, at most),
     # the third-order term (k xi)^2 ~ 2e-3 and KDK's (gamma dt)^2 gamma t / 24 ~ 1e-3 change the
     # amplitude: within 2% of linear theory at every output.
+    print("gas: steps", sorted(set(np.round(np.loadtxt(jeans / "conservation.txt")[1:, 12], 9))))
     for index in (1, 2, 3):
         snap = load_snapshot(jeans / f"snapshot_{index:03d}.hdf5")
         amplitude = mode_amplitude(snap)
         expected = XI0 * GROWTH * np.sinh(GROWTH * snap.time)
+        print(f"gas: t = {snap.time:.3g}, amplitude / linear theory {amplitude / expected:.4f}")
         assert amplitude == pytest.approx(expected, rel=0.02), snap.time
         # A plane wave: no transverse motion beyond the TreePM noise on the lattice.
         assert np.sqrt(np.mean(snap.vel[:, 1:] ** 2)) < 1e-3 * expected
@@ -125,5 +127,6 @@ def test_cold_dust_grows_at_the_free_fall_rate(cold_dust):
             x, v = f["PartType1/Coordinates"][:, 0], f["PartType1/Velocities"][...]
         amplitude = 2.0 * np.mean(v[:, 0] * np.sin(K * x))
         expected = XI0 * rate * np.sinh(rate * time)
+        print(f"dust: t = {time:.3g}, amplitude / linear theory {amplitude / expected:.4f}")
         assert amplitude == pytest.approx(expected, rel=0.02), time
         assert np.sqrt(np.mean(v[:, 1:] ** 2)) < 1e-3 * expected
