@@ -49,7 +49,8 @@ void append_run_control(std::vector<Spec>& t) {
                .doc = "Interval between snapshots; 0: snapshots only at TimeBegin and TimeMax."});
   t.push_back({.name = "MaxSizeTimestep", .type = Type::real, .unit = "internal time",
                .presence = optional("TimeMax - TimeBegin"), .min = above(0.0),
-               .doc = "Largest timestep any particle may take."});
+               .doc = "Largest timestep any particle may take, and TreePM's long-range (PM) "
+                      "step (docs/gravity.md)."});
   t.push_back({.name = "MinSizeTimestep", .type = Type::real, .unit = "internal time",
                .presence = default_value("0"), .min = at_least(0.0),
                .doc = "The run stops with an error if a particle needs a timestep below this."});
@@ -322,6 +323,11 @@ void append_gravity(std::vector<Spec>& t) {
                .presence = default_value("4.5"), .min = above(0.0),
                .doc = "The short-range tree walk stops at r_cut = this times r_s (GADGET-2's "
                       "RCUT); r_cut must be at most half the box."});
+  t.push_back({.name = "MaxRMSDisplacementFac", .type = Type::real, .unit = "split scales",
+               .presence = default_value("0.2"), .min = above(0.0),
+               .doc = "TreePM's long-range (PM) step: the mass-weighted rms velocity about the "
+                      "mean times the step is at most this times r_s (GADGET-2's "
+                      "MaxRMSDisplacementFac; docs/gravity.md, \"Time integration\")."});
 }
 
 std::vector<Spec> build_registry() {
