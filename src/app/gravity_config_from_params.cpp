@@ -22,8 +22,7 @@ void check_gravity_params(const params::ParamSet& params) {
                                  where));
 }
 
-void check_particle_types(const params::ParamSet& params, const TypeCounts& counts,
-                          int num_ranks) {
+void check_particle_types(const params::ParamSet& params, const TypeCounts& counts) {
   const bool gravity = params.flag("SelfGravity");
   for (int k = 0; k < gravity::num_particle_types; ++k) {
     if (counts[k] == 0) continue;
@@ -31,11 +30,6 @@ void check_particle_types(const params::ParamSet& params, const TypeCounts& coun
       throw InputError(fmt::format("{}: SelfGravity: the ICs hold {} collisionless particles of "
                                    "type {}, which feel gravity only: set SelfGravity 1",
                                    params.key_location("SelfGravity"), counts[k], k));
-    if (k > 0 && num_ranks > 1)
-      throw InputError(fmt::format("{}: SelfGravity: the ICs hold {} collisionless particles of "
-                                   "type {}, which run on one MPI rank only for now (the domain "
-                                   "does not distribute them); got {} ranks",
-                                   params.key_location("SelfGravity"), counts[k], k, num_ranks));
     if (gravity && !params.has(gravity::softening_keys[k]))
       throw InputError(fmt::format("{}: {}: required with SelfGravity 1: the ICs hold {} "
                                    "particles of type {}",

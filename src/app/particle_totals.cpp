@@ -32,6 +32,19 @@ CompensatedSum mass_sum(std::span<const double> mass) {
   return s;
 }
 
+// Count and mass of the particles of every rank whose masses on this rank are `mass`.
+ParticleTotals totals_over_ranks(std::span<const double> mass, const Reductions& ranks) {
+  const CompensatedSum mine = mass_sum(mass);
+  const std::array<double, 2> part{mine.sum, mine.c};
+  const std::vector<std::byte> all = ranks.all_gather(std::as_bytes(std::span(part)));
+  std::vector<double> parts(all.size() / sizeof(double));
+  std::memcpy(parts.data(), all.data(), parts.size() * sizeof(double));
+  CompensatedSum total;
+  for (const double x : parts) total.add(x);  // sum_r, c_r of rank 0, then rank 1, ...
+  const long long count = ranks.sum(static_cast<long long>(mass.size()));
+  return {static_cast<std::uint64_t>(count), total.sum + total.c};
+}
+
 }  // namespace
 
 ParticleTotals particle_totals(const Particles& p) {
@@ -39,21 +52,12 @@ ParticleTotals particle_totals(const Particles& p) {
   return {p.size(), s.sum + s.c};
 }
 
-ParticleTotals particle_totals(const Collisionless& c) {
-  const CompensatedSum s = mass_sum(c.mass);
-  return {c.size(), s.sum + s.c};
+ParticleTotals particle_totals(const Particles& p, std::size_t owned, const Reductions& ranks) {
+  return totals_over_ranks(std::span(p.mass).first(owned), ranks);
 }
 
-ParticleTotals particle_totals(const Particles& p, std::size_t owned, const Reductions& ranks) {
-  const CompensatedSum mine = mass_sum(std::span(p.mass).first(owned));
-  const std::array<double, 2> part{mine.sum, mine.c};
-  const std::vector<std::byte> all = ranks.all_gather(std::as_bytes(std::span(part)));
-  std::vector<double> parts(all.size() / sizeof(double));
-  std::memcpy(parts.data(), all.data(), parts.size() * sizeof(double));
-  CompensatedSum total;
-  for (const double x : parts) total.add(x);  // sum_r, c_r of rank 0, then rank 1, ...
-  const long long count = ranks.sum(static_cast<long long>(owned));
-  return {static_cast<std::uint64_t>(count), total.sum + total.c};
+ParticleTotals particle_totals(const Collisionless& c, const Reductions& ranks) {
+  return totals_over_ranks(c.mass, ranks);
 }
 
 bool same_total_mass(double a, double b) {

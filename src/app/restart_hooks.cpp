@@ -36,15 +36,18 @@ Simulation::Simulation(const RunSetup& setup, RestartSet set, Domain& domain)
 }
 
 // On the set's rank count: the saved ghosts and halo, and the tree over them as the run had it
-// (restore_tree). On another rank count: a new decomposition and halo as at start-up (the
-// ghosts are whole copies of their owners' records either way).
+// (restore_tree); each rank's collisionless particles are those it saved. On another rank
+// count, where every rank read every file: a slice of the collisionless particles each, then a
+// new decomposition and halo as at start-up (the ghosts are whole copies of their owners'
+// records either way).
 void Simulation::restore_domain(std::optional<DomainState> saved, const Vec3Field& tree_build) {
-  if (!has_gas()) return;
   if (!saved) {
+    domain_.keep_slice(c_, c_stepper_.steps_to_move());
     distribute();
-    rebuild_neighbourhood(true);
+    if (has_gas()) rebuild_neighbourhood(true);
     return;
   }
+  if (!has_gas()) return;
   domain_.restore(std::move(*saved), p_, setup_.box);
   timers_.time("tree", [&] { restore_tree(tree_build); });
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <numeric>
 #include <new>
 #include <optional>
 #include <system_error>
@@ -33,10 +34,13 @@ decltype(auto) guarded(const char* phase, F&& f) {
   }
 }
 
-// Gas particles, then the collisionless particles of each type.
-TypeCounts type_counts(std::uint64_t gas, const Collisionless& c) {
+// Gas particles (the count of all ranks), then the collisionless particles of each type summed
+// over the ranks (each holds its share). Collective.
+TypeCounts type_counts(std::uint64_t gas, const Collisionless& c, const Reductions& ranks) {
   TypeCounts counts{gas};
   for (const std::uint8_t t : c.type) ++counts[t];
+  for (std::size_t k = 1; k < counts.size(); ++k)
+    counts[k] = static_cast<std::uint64_t>(ranks.sum(static_cast<long long>(counts[k])));
   return counts;
 }
 
@@ -64,16 +68,17 @@ void create_output_dir(const params::ParamSet& params, const RunSetup& setup,
 }
 
 // On several ranks each reads its slice of the file (collectively), unless the run needs every
-// particle on every rank before the first decomposition: ICs without smoothing lengths (the
-// first guess searches all neighbours) or an open box without BoxSize (its extent is that of
-// all particles). On one rank, the serial reader.
+// gas particle on every rank before the first decomposition: gas without smoothing lengths (the
+// first guess searches all neighbours), which every rank then reads whole, keeping its slice of
+// the collisionless particles. On one rank, the serial reader.
 InitialConditions read_ics(const params::ParamSet& params, const Domain& domain) {
   const std::string path = locate_ic(params);
   if (domain.num_ranks() == 1) return read_initial_conditions(path);
   InitialConditions ic = read_initial_conditions(path, domain.comm());
-  const bool sized = params.flag("PeriodicBoundariesOn") || params.has("BoxSize") || ic.box_size;
-  if (ic.has_smoothing_length && sized) return ic;
-  return read_initial_conditions(path);
+  if (ic.has_smoothing_length || ic.total_count == 0) return ic;
+  InitialConditions whole = read_initial_conditions(path);
+  whole.collisionless = std::move(ic.collisionless);
+  return whole;
 }
 
 RunEnd evolve(Simulation& sim, const params::ParamSet& params, const RunSetup& setup,
@@ -88,22 +93,26 @@ RunEnd run_from_ics(const params::ParamSet& params, Domain& domain) {
   // Every rank reads and validates the same files; nothing is written before all checks pass.
   InitialConditions ic;
   RunSetup setup;
+  TypeCounts counts{};
   guarded("reading the initial conditions", [&] {
     domain.collectively([&] {
       check_gravity_params(params);
       ic = read_ics(params, domain);
-      check_particle_types(params, type_counts(ic.total_count, ic.collisionless),
-                           domain.num_ranks());
-      setup = make_run_setup(params, ic);
+    });
+    counts = type_counts(ic.total_count, ic.collisionless, domain);
+    domain.collectively([&] {
+      check_particle_types(params, counts);
+      setup = make_run_setup(params, ic, domain);
       check_inside_box(ic.particles, setup.box, ic.file);
       check_inside_box(ic.collisionless, setup.box, ic.file);
     });
   });
+  const std::uint64_t collisionless = std::accumulate(counts.begin() + 1, counts.end(), 0ull);
   if (domain.is_root())
     fmt::print("psph {}: {} particles ({} gas, {} collisionless) from {}, {} ranks, {} / {}\n",
-               PSPH_VERSION, ic.total_count + ic.collisionless.size(), ic.total_count,
-               ic.collisionless.size(), ic.file, domain.num_ranks(),
-               params.text("SphFormulation"), params.text("KernelType"));
+               PSPH_VERSION, ic.total_count + collisionless, ic.total_count, collisionless,
+               ic.file, domain.num_ranks(), params.text("SphFormulation"),
+               params.text("KernelType"));
   std::optional<Simulation> sim;
   guarded("the preparation of the initial state",
           [&] { sim.emplace(setup, std::move(ic), domain); });
@@ -120,8 +129,14 @@ RestartSet read_restart(const params::ParamSet& params, const Domain& domain, Ru
     set = read_restart_set(find_restart_set(params.text("OutputDir")), domain.rank(),
                            domain.num_ranks());
     check_restart_compatible(params, set);
-    check_particle_types(params, type_counts(set.header.total_particles, set.collisionless),
-                         domain.num_ranks());
+  });
+  // Each rank's own file holds its share of the collisionless particles; a set of another rank
+  // count is read whole by every rank (counted once).
+  const TypeCounts counts =
+      type_counts(set.header.total_particles, set.collisionless,
+                  set.domain ? static_cast<const Reductions&>(domain) : serial_reductions());
+  domain.collectively([&] {
+    check_particle_types(params, counts);
     setup = make_run_setup(params, set.run.box);
   });
   if (set.domain) {

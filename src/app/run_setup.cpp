@@ -17,15 +17,17 @@ namespace psph {
 
 namespace {
 
-// Extent of the gas and collisionless particles, for the BoxSize of an open box that gave none.
-std::array<double, 3> particle_extent(const InitialConditions& ic) {
+// Extent of the gas and collisionless particles of all ranks, for the BoxSize of an open box
+// that gave none. Collective.
+std::array<double, 3> particle_extent(const InitialConditions& ic, const Reductions& ranks) {
   std::array<double, 3> extent{};
   for (int a = 0; a < 3; ++a) {
     std::vector<double> x = ic.particles.pos[a];
     x.insert(x.end(), ic.collisionless.pos[a].begin(), ic.collisionless.pos[a].end());
-    if (x.empty()) continue;
     const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-    extent[a] = *hi - *lo;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double low = ranks.min(x.empty() ? inf : *lo), high = ranks.max(x.empty() ? -inf : *hi);
+    extent[a] = high >= low ? high - low : 0.0;
   }
   return extent;
 }
@@ -72,7 +74,8 @@ void check_ic_thermal(const params::ParamSet& params, const HydroConfig& hydro,
 
 }  // namespace
 
-Box resolve_box(const params::ParamSet& params, const InitialConditions& ic) {
+Box resolve_box(const params::ParamSet& params, const InitialConditions& ic,
+                const Reductions& ranks) {
   Box box;
   box.periodic = params.flag("PeriodicBoundariesOn");
   if (params.has("BoxSize")) {
@@ -85,13 +88,14 @@ Box resolve_box(const params::ParamSet& params, const InitialConditions& ic) {
         "{}: BoxSize: not given, and the IC file {} has no Header BoxSize; a periodic run needs one",
         params.source(), ic.file));
   } else {
-    box.size = particle_extent(ic);
+    box.size = particle_extent(ic, ranks);
   }
   return box;
 }
 
-RunSetup make_run_setup(const params::ParamSet& params, const InitialConditions& ic) {
-  RunSetup s = make_run_setup(params, resolve_box(params, ic));
+RunSetup make_run_setup(const params::ParamSet& params, const InitialConditions& ic,
+                        const Reductions& ranks) {
+  RunSetup s = make_run_setup(params, resolve_box(params, ic, ranks));
   check_ic_thermal(params, s.hydro, ic.thermal);
   return s;
 }

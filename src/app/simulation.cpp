@@ -73,7 +73,7 @@ std::vector<std::uint32_t> Simulation::owned_all() const { return first_indices(
 // What check_particle_totals compares at every step boundary with the start of the run.
 ParticleTotals Simulation::run_totals() const {
   const ParticleTotals gas = particle_totals(p_, domain_.owned(), domain_);
-  const ParticleTotals collisionless = particle_totals(c_);
+  const ParticleTotals collisionless = particle_totals(c_, domain_);
   return {gas.count + collisionless.count, gas.mass + collisionless.mass};
 }
 
@@ -96,6 +96,24 @@ std::vector<double> Simulation::work_per_particle() const {
   for (std::size_t i = 0; i < work.size(); ++i)
     work[i] = std::ldexp(std::max(p_.num_ngb[i], 1.0), -steps.bin[i]);
   return work;
+}
+
+// Work of each collisionless particle per unit time, in the gas's units (neighbour interactions):
+// its updates per unit time times half a gas particle's DesNumNgb. An update of one is a gravity
+// walk alone; in the ci Evrard runs (docs/gravity.md, "In the run loop", Cost) the gravity phase
+// took 32% of the wall time and the hydro phases with the steps the other 68%, so a walk costs
+// about half of what num_ngb measures for a gas particle.
+std::vector<double> Simulation::collisionless_work() const {
+  const ParticleSteps& steps = c_stepper_.steps();
+  std::vector<double> work(c_.size());
+  for (std::size_t k = 0; k < work.size(); ++k)
+    work[k] = std::ldexp(0.5 * setup_.hydro.num_ngb, -steps.bin[k]);
+  return work;
+}
+
+// The collisionless particles for the domain layer to move, with their cost (empty: count).
+CollisionlessShare Simulation::collisionless_share(std::span<const double> cost) {
+  return {.particles = &c_, .steps = &c_stepper_.steps_to_move(), .cost = cost};
 }
 
 // Sorts the particles (no ghosts) into the order of a tree built over them; the tree stays
@@ -152,8 +170,10 @@ void Simulation::rebuild_neighbourhood(bool reorder) {
 void Simulation::rebalance_and_rebuild(bool reorder) {
   bool moved = false, keep = false;
   timers_.time("domain", [&] {
+    const std::vector<double> c_work = collisionless_work();
     moved = domain_.num_ranks() > 1 &&
-            domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle());
+            domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle(),
+                              collisionless_share(c_work));
     keep = !moved && !reorder && domain_.keep_halo(p_);
   });
   if (keep) return;
@@ -161,14 +181,24 @@ void Simulation::rebalance_and_rebuild(bool reorder) {
   rebuild_neighbourhood(reorder || moved);
 }
 
-// Each rank keeps a slice of the particles if it holds all of them (ICs read whole, run.cpp; a
-// restart set of another rank count), then the Peano-Hilbert decomposition with particle count
-// as the cost moves every particle (with its step) to its rank.
+// Each rank keeps a slice of the gas if it holds all of it (ICs read whole, run.cpp; a restart
+// set of another rank count), then the Peano-Hilbert decomposition with particle count as the
+// cost moves every gas and collisionless particle (with its step) to its rank.
 void Simulation::distribute() {
   if (domain_.num_ranks() == 1) return;
   timers_.time("domain", [&] {
     if (p_.size() == total_particles_) domain_.keep_slice(p_, stepper_.steps_to_move());
-    domain_.collectively([&] { domain_.decompose(p_, stepper_.steps_to_move(), setup_.box, {}); });
+    domain_.collectively([&] {
+      domain_.decompose(p_, stepper_.steps_to_move(), setup_.box, {}, collisionless_share({}));
+    });
+  });
+}
+
+// A pure N-body run's step boundary: a new decomposition if the work is out of balance.
+void Simulation::rebalance_collisionless() {
+  timers_.time("domain", [&] {
+    const std::vector<double> c_work = collisionless_work();
+    domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, {}, collisionless_share(c_work));
   });
 }
 
@@ -243,6 +273,7 @@ void Simulation::kicks(Kicks&& k) {
 
 void Simulation::prepare(bool has_smoothing_length, ThermalVariable ic_thermal) {
   if (!has_gas()) {
+    distribute();
     force_phase({}, collisionless_all());
     return;
   }
@@ -311,11 +342,13 @@ void Simulation::start_steps(const std::vector<std::uint32_t>& active,
                              const std::vector<std::uint32_t>& active_c) {
   std::vector<int> bins;
   timers_.time("timestep", [&] {
-    bins = c_stepper_.requested_bins(c_, active_c, stepper_.timeline(), stepper_.now());
+    domain_.collectively([&] {
+      bins = c_stepper_.requested_bins(c_, active_c, stepper_.timeline(), stepper_.now());
+    });
   });
-  const int smallest =
-      bins.empty() ? Timeline::max_bin : *std::min_element(bins.begin(), bins.end());
   const bool global = !setup_.timestep.individual;
+  int smallest = bins.empty() ? Timeline::max_bin : *std::min_element(bins.begin(), bins.end());
+  if (global) smallest = static_cast<int>(domain_.min(static_cast<double>(smallest)));
   const int gas_bin = start_gas_steps(active, global ? smallest : Timeline::max_bin);
   if (global) std::fill(bins.begin(), bins.end(), std::min(gas_bin, smallest));
   timers_.time("timestep", [&] {
@@ -365,7 +398,10 @@ void Simulation::step() {
     c_stepper_.drift(c_, dt);
   });
   time_ = stepper_.time();
-  if (has_gas()) rebalance_and_rebuild(refit_tree());
+  if (has_gas())
+    rebalance_and_rebuild(refit_tree());
+  else if (domain_.num_ranks() > 1)
+    rebalance_collisionless();
   const std::vector<std::uint32_t> active = stepper_.active(domain_.owned());
   const std::vector<std::uint32_t> active_c = c_stepper_.active(stepper_.now());
   compute_forces(active, active_c);
@@ -443,6 +479,8 @@ void Simulation::print_progress(double dt, double step_wall, long long active) c
 void Simulation::print_summary(double wall, long steps, long long updates) const {
   const DomainCounters c = domain_.totals();
   const std::array<double, 8> g = gravity_totals();
+  const auto here = static_cast<double>(c_.size());  // collisionless: all ranks', the most
+  const std::array<double, 2> held{domain_.sum(here), domain_.max(here)};
   if (!domain_.is_root()) return;
   fmt::print("run summary: steps {}, particle updates {}, wall {:.3f} s, updates per second "
              "{:.4g}\n",
@@ -452,7 +490,7 @@ void Simulation::print_summary(double wall, long steps, long long updates) const
   if (gravity_)
     fmt::print("gravity: particle forces {:.0f}, interactions per force {:.0f}\n", g[0],
                g[1] / std::max(g[0], 1.0));
-  if (domain_.num_ranks() > 1) print_domain_summary(c, steps, g);
+  if (domain_.num_ranks() > 1) print_domain_summary(c, steps, g, held);
 }
 
 // Over all ranks: the gravity walks, their interactions, then per gravity::ImportCounters the
@@ -470,10 +508,13 @@ std::array<double, 8> Simulation::gravity_totals() const {
   return g;
 }
 
-// The Domain's counters (all ranks): per halo build the ghosts, per step the bytes sent; with
-// self-gravity per force computation what a rank imported of the others' trees (gravity_totals).
+// The Domain's counters (all ranks): per halo build the ghosts, per step the bytes sent; the
+// collisionless particles (held: their total and the most on one rank) and their exchanges; with
+// self-gravity per force computation what a rank imported of the others' trees (gravity_totals;
+// its particles are gravity sources of both kinds, the fraction is of all particles).
 void Simulation::print_domain_summary(const DomainCounters& c, long run_steps,
-                                      const std::array<double, 8>& g) const {
+                                      const std::array<double, 8>& g,
+                                      const std::array<double, 2>& held) const {
   const auto ranks = static_cast<std::uint64_t>(domain_.num_ranks());
   const double builds = static_cast<double>(c.halo_builds / ranks);
   const double ghosts = builds > 0 ? c.ghosts / builds : 0.0;
@@ -486,13 +527,18 @@ void Simulation::print_domain_summary(const DomainCounters& c, long run_steps,
              ghosts, ghosts / static_cast<double>(std::max<std::size_t>(total_particles_, 1)),
              c.halo_bytes / steps, c.ghost_update_bytes / steps, c.changed_record_bytes / steps,
              c.exchanges / ranks, c.exchanged_particles, c.exchange_bytes);
+  if (held[0] > 0)
+    fmt::print("domain: collisionless particles {:.0f}, per rank mean {:.0f}, largest {:.0f}; "
+               "exchanges moving {} of them ({} bytes)\n",
+               held[0], held[0] / static_cast<double>(ranks), held[1],
+               c.exchanged_collisionless, c.collisionless_exchange_bytes);
   if (!gravity_) return;
   const double per = std::max(g[2], 1.0);  // force computations of all ranks
+  const double all = std::max(static_cast<double>(total_particles_) + held[0], 1.0);
   fmt::print("domain: gravity imports per rank and force computation {:.0f}: nodes {:.0f} "
              "(pruned {:.0f}), particles {:.0f} (import fraction {:.4f}), bytes {:.0f}, {:.4f} s\n",
              g[2] / static_cast<double>(ranks), g[3] / per, g[4] / per, g[5] / per,
-             g[5] / per / static_cast<double>(std::max<std::size_t>(total_particles_, 1)),
-             g[6] / per, g[7] / per);
+             g[5] / per / all, g[6] / per, g[7] / per);
 }
 
 bool Simulation::finished() const { return stepper_.segment_done() && time_ >= setup_.time_max; }

@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "psph/core/reorder.hpp"
+
 namespace psph {
 
 void Collisionless::append(const Collisionless& other) {
@@ -29,6 +31,10 @@ Collisionless Collisionless::select(std::span<const std::size_t> rows) const {
     for (std::size_t r = 0; r < rows.size(); ++r) to[r] = field[rows[r]];
   });
   return out;
+}
+
+void Collisionless::permute(std::span<const std::uint32_t> order) {
+  for_each_field([order](auto& field) { reorder(field, order); });
 }
 
 Collisionless Collisionless::of_type(int t) const {

@@ -38,7 +38,12 @@ std::vector<std::uint32_t> order_by_destination(std::span<const int> dest, int r
   return order;
 }
 
-std::vector<Block> declared_blocks(const Particles& p, std::span<const std::uint32_t> order,
+// What the error message calls the particles of each structure.
+const char* kind(const Particles&) { return "particle"; }
+const char* kind(const Collisionless&) { return "collisionless particle"; }
+
+template <class P>
+std::vector<Block> declared_blocks(const P& p, std::span<const std::uint32_t> order,
                                    std::span<const int> counts) {
   std::vector<Block> blocks(counts.size());
   std::size_t k = 0;
@@ -69,7 +74,8 @@ struct Totals {
   std::uint64_t count = 0, checksum = 0;
 };
 
-Totals global_totals(const Ranks& ranks, const Particles& p) {
+template <class P>
+Totals global_totals(const Ranks& ranks, const P& p) {
   std::uint64_t t[2] = {p.size(), mass_checksum(p.mass)};
   ranks.sum_each(t);
   return {t[0], t[1]};
@@ -77,8 +83,8 @@ Totals global_totals(const Ranks& ranks, const Particles& p) {
 
 // Every rank's first mismatching block, known to all ranks; throws the same RunError on every
 // rank if there is any, or if the global totals changed.
-void check_exchange(const Ranks& ranks, const Totals& before, const Totals& after,
-                    Mismatch local) {
+void check_exchange(const Ranks& ranks, const char* what, const Totals& before,
+                    const Totals& after, Mismatch local) {
   const std::vector<Mismatch> all = ranks.all_gather(local);
   std::string blocks;
   for (int r = 0; r < ranks.size(); ++r)
@@ -88,12 +94,14 @@ void check_exchange(const Ranks& ranks, const Totals& before, const Totals& afte
                             all[r].from, r, all[r].declared.count, all[r].declared.checksum, r,
                             all[r].received.count, all[r].received.checksum);
   if (blocks.empty() && before.count == after.count && before.checksum == after.checksum) return;
-  throw RunError(fmt::format("particle exchange lost or altered particles: {} particles before, "
-                             "{} after, mass checksum {:#x} before, {:#x} after{}",
-                             before.count, after.count, before.checksum, after.checksum, blocks));
+  throw RunError(fmt::format("{} exchange lost or altered particles: {} particles before, {} "
+                             "after, mass checksum {:#x} before, {:#x} after{}",
+                             what, before.count, after.count, before.checksum, after.checksum,
+                             blocks));
 }
 
-Mismatch first_mismatch(const Particles& p, std::span<const Block> declared,
+template <class P>
+Mismatch first_mismatch(const P& p, std::span<const Block> declared,
                         std::span<const int> counts) {
   std::size_t first = 0;
   for (std::size_t r = 0; r < declared.size(); ++r) {
@@ -114,7 +122,8 @@ std::uint64_t mass_checksum(std::span<const double> mass) {
   return sum;
 }
 
-ExchangeVolume exchange_particles(const Ranks& ranks, Particles& p, ParticleSteps& steps,
+template <class P>
+ExchangeVolume exchange_particles(const Ranks& ranks, P& p, ParticleSteps& steps,
                                   std::span<const int> dest,
                                   const std::optional<ExchangeFault>& fault) {
   const int rank = ranks.rank();
@@ -137,9 +146,17 @@ ExchangeVolume exchange_particles(const Ranks& ranks, Particles& p, ParticleStep
   steps.resize(kept);
   for (int r = 0, first = 0; r < ranks.size(); first += recv_counts[r], ++r)
     unpack_records(p, steps, first, recv_counts[r], in.data() + recv_displs[r] * stride);
-  check_exchange(ranks, before, global_totals(ranks, p), first_mismatch(p, declared, recv_counts));
+  check_exchange(ranks, kind(p), before, global_totals(ranks, p),
+                 first_mismatch(p, declared, recv_counts));
   const std::uint64_t moved = order.size() - static_cast<std::uint64_t>(send_counts[rank]);
   return {moved, moved * stride};
 }
+
+template ExchangeVolume exchange_particles(const Ranks&, Particles&, ParticleSteps&,
+                                           std::span<const int>,
+                                           const std::optional<ExchangeFault>&);
+template ExchangeVolume exchange_particles(const Ranks&, Collisionless&, ParticleSteps&,
+                                           std::span<const int>,
+                                           const std::optional<ExchangeFault>&);
 
 }  // namespace psph

@@ -66,14 +66,15 @@ GroupRows slice_of(const h5::Location& gas, hsize_t total, const Ranks& ranks) {
   return GroupRows{gas, 0, share.first, share.count, total, {}};
 }
 
-// Collective: duplicates are looked for in all slices together (parallel_order.hpp), the
-// collisionless particles (read whole by every rank) counted once, on the root rank.
+// Collective: duplicates are looked for in all slices together (parallel_order.hpp), of the gas
+// and of the collisionless particles (of which each rank also holds a slice).
 void check_unique(const std::string& file, const GroupRows& gas, const Collisionless& others,
                   const Ranks& ranks) {
   Ids ids = gas.ids;
-  if (ranks.is_root()) ids.insert(ids.end(), others.id.begin(), others.id.end());
-  const std::string where = others.size() == 0 ? std::string("/PartType0/ParticleIDs")
-                                               : std::string("/PartType*/ParticleIDs");
+  ids.insert(ids.end(), others.id.begin(), others.id.end());
+  const bool any_others = ranks.sum(static_cast<std::uint64_t>(others.size())) > 0;
+  const std::string where = any_others ? std::string("/PartType*/ParticleIDs")
+                                       : std::string("/PartType0/ParticleIDs");
   if (const auto dup = IdOrder(ids, ranks).smallest_duplicate())
     fail(file, where, fmt::format("duplicate particle ID {}", *dup));
 }
@@ -106,11 +107,12 @@ void read_smoothing_length(const GroupRows& s, InitialConditions& ic) {
 // group a file of collisionless particles only has no gas.
 void read_gas(const h5::Location& root, const IcHeader& header, InitialConditions& ic,
               const Ranks& ranks) {
+  const bool any_collisionless = ranks.sum(static_cast<std::uint64_t>(ic.collisionless.size())) > 0;
   h5::Group group;
   GroupRows s;
   bool present = true;
   ranks.all_or_none([&] {
-    present = h5::has_member(root, "PartType0") || ic.collisionless.size() == 0;
+    present = h5::has_member(root, "PartType0") || !any_collisionless;
     if (!present) return;
     group = h5::open_group(root, "PartType0");
     const h5::Location gas{group.get(), root.file, "/PartType0"};
@@ -139,31 +141,38 @@ InitialConditions read_hdf5(const std::string& resolved, const Ranks& ranks) {
   ranks.all_or_none([&] {
     file = open_file(ic.file);
     header = read_ic_header(h5::Location{file.get(), ic.file, "/"});
-    const h5::Location root{file.get(), ic.file, "/"};
-    reject_unknown_particle_types(root, header);
-    ic.collisionless = read_collisionless_types(root, header);
+    reject_unknown_particle_types(h5::Location{file.get(), ic.file, "/"}, header);
   });
+  const h5::Location root{file.get(), ic.file, "/"};
+  ic.collisionless = read_collisionless_types(root, header, ranks);
   read_gas(h5::Location{file.get(), ic.file, "/"}, header, ic, ranks);
   ic.box_size = header.box_size;
   ic.time = header.time;
   return ic;
 }
 
-// A GADGET binary file is read whole by every rank, which then keeps its slice.
-InitialConditions read_binary(const std::string& resolved, GadgetBinaryLayout layout,
-                              const Ranks& ranks) {
-  InitialConditions ic;
-  ranks.all_or_none([&] { ic = read_gadget_binary(resolved, layout); });
-  Particles& p = ic.particles;
+// Keeps this rank's share of the particles of p (every field), which every rank holds alike.
+template <class P>
+RowRange keep_share(P& p, const Ranks& ranks) {
   const RowRange share = even_share(p.size(), ranks.rank(), ranks.size());
-  ic.total_count = p.size();
-  ic.first_row = share.first;
   const auto first = static_cast<std::ptrdiff_t>(share.first);
   const auto end = static_cast<std::ptrdiff_t>(share.first + share.count);
   p.for_each_field([&](auto& field) {
     field.erase(field.begin() + end, field.end());
     field.erase(field.begin(), field.begin() + first);
   });
+  return share;
+}
+
+// A GADGET binary file is read whole by every rank, which then keeps its slice of the gas and
+// of the collisionless particles.
+InitialConditions read_binary(const std::string& resolved, GadgetBinaryLayout layout,
+                              const Ranks& ranks) {
+  InitialConditions ic;
+  ranks.all_or_none([&] { ic = read_gadget_binary(resolved, layout); });
+  ic.total_count = ic.particles.size();
+  ic.first_row = keep_share(ic.particles, ranks).first;
+  keep_share(ic.collisionless, ranks);
   return ic;
 }
 

@@ -277,9 +277,8 @@ void append_gravity(std::vector<Spec>& t) {
                .presence = default_value("0"),
                .doc = "1: self-gravity of the gas and the collisionless particles "
                       "(docs/gravity.md): by the tree in an open box, by TreePM (PMGridSize) in "
-                      "a periodic cube; the gas on any number of MPI ranks, "
-                      "collisionless particles on one for now. ICs with collisionless particles "
-                      "need it."});
+                      "a periodic cube; gas and collisionless particles on any number of MPI "
+                      "ranks. ICs with collisionless particles need it."});
   t.push_back({.name = "GravityConstantInternal", .type = Type::real,
                .unit = "internal length^3 / (mass time^2)", .presence = default_value("0"),
                .min = at_least(0.0),

@@ -2,17 +2,9 @@
 
 #include <algorithm>
 
+#include "psph/core/reorder.hpp"
+
 namespace psph {
-namespace {
-
-template <class T>
-void reorder(std::vector<T>& field, std::span<const std::uint32_t> order) {
-  std::vector<T> sorted(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
-  field.swap(sorted);
-}
-
-}  // namespace
 
 void ParticleSteps::permute(std::span<const std::uint32_t> order) {
   reorder(bin, order);

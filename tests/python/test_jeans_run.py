@@ -8,7 +8,9 @@ sin(k x), gamma^2 = 4 pi G rho - c_s^2 k^2 (the Jeans dispersion relation, omega
 4 pi G rho; Binney & Tremaine 2008, eq. 5.20). The mode's force is long-range (the mesh's; its
 TSC aliasing at k d / 2 = pi / 16 is 3e-4), the pressure is 1% of gamma^2. The same run on two
 MPI ranks (the gravity tree walk across ranks, docs/gravity.md) grows the mode as one rank does.
-The same mode in collisionless particles (PartType1, no gas) is cold dust: gamma^2 = 4 pi G rho.
+The same mode in collisionless particles (PartType1, no gas) is cold dust: gamma^2 = 4 pi G rho,
+on one rank and on two (the collisionless particles decomposed, their mesh and tree forces across
+the ranks).
 """
 import h5py
 import numpy as np
@@ -31,37 +33,49 @@ def displaced_lattice():
     return pos
 
 
-def run_jeans(work, run_psph, ranks):
+# Both runs of the mode: TreePM in the periodic unit box, G = pi, a mesh of 16^3.
+MODE_PARAMS = {"PeriodicBoundariesOn": 1, "BoxSize": 1.0, "TimeMax": 0.3, "TimeBetSnapshot": 0.1,
+               "SelfGravity": 1, "GravityConstantInternal": G, "PMGridSize": 16}
+SOFTENING = 1.0 / (N_SIDE * 30)
+
+
+def run_mode(work, run_psph, ranks, dust):
+    """The mode in the isothermal gas, or (dust) in collisionless particles, on `ranks` ranks."""
     pos = displaced_lattice()
     n = pos.shape[0]
-    write_ic(work / "ic.hdf5", pos, np.zeros_like(pos), 1.0 / n, SOUND_SPEED**2, 1.0,
-             h=support_radius(float(n), 32.0))
+    if dust:
+        write_collisionless_ic(work / "ic.hdf5", pos, np.zeros_like(pos), np.full(n, 1.0 / n), 1.0)
+        kind = {"SofteningHalo": SOFTENING}
+    else:
+        write_ic(work / "ic.hdf5", pos, np.zeros_like(pos), 1.0 / n, SOUND_SPEED**2, 1.0,
+                 h=support_radius(float(n), 32.0))
+        kind = {"EquationOfState": "isothermal", "IsothermalSoundSpeed": SOUND_SPEED,
+                "DesNumNgb": 32, "SofteningGas": SOFTENING}
     return run_psph(work, work / "ic.hdf5", ranks=ranks, threads=2 if ranks == 1 else 1,
-                    PeriodicBoundariesOn=1, BoxSize=1.0, TimeMax=0.3, TimeBetSnapshot=0.1,
-                    EquationOfState="isothermal", IsothermalSoundSpeed=SOUND_SPEED, DesNumNgb=32,
-                    SelfGravity=1, GravityConstantInternal=G, SofteningGas=1.0 / (N_SIDE * 30),
-                    PMGridSize=16)
+                    **MODE_PARAMS, **kind)
 
 
 @pytest.fixture(scope="module")
-def jeans(tmp_path_factory, run_psph):
-    return run_jeans(tmp_path_factory.mktemp("jeans"), run_psph, 1)
+def mode_runs(tmp_path_factory, run_psph):
+    """mode_runs(dust, ranks): the output folder of that run (each run once)."""
+    done = {}
+
+    def run(dust, ranks):
+        if (dust, ranks) not in done:
+            work = tmp_path_factory.mktemp(f"{'dust' if dust else 'jeans'}_{ranks}")
+            done[dust, ranks] = run_mode(work, run_psph, ranks, dust)
+        return done[dust, ranks]
+    return run
 
 
 @pytest.fixture(scope="module")
-def jeans_two_ranks(tmp_path_factory, run_psph):
-    return run_jeans(tmp_path_factory.mktemp("jeans_2"), run_psph, 2)
+def jeans(mode_runs):
+    return mode_runs(False, 1)
 
 
 @pytest.fixture(scope="module")
-def cold_dust(tmp_path_factory, run_psph):
-    work = tmp_path_factory.mktemp("dust")
-    pos = displaced_lattice()
-    n = pos.shape[0]
-    write_collisionless_ic(work / "ic.hdf5", pos, np.zeros_like(pos), np.full(n, 1.0 / n), 1.0)
-    return run_psph(work, work / "ic.hdf5", threads=2, PeriodicBoundariesOn=1, BoxSize=1.0,
-                    TimeMax=0.3, TimeBetSnapshot=0.1, SelfGravity=1, GravityConstantInternal=G,
-                    SofteningHalo=1.0 / (N_SIDE * 30), PMGridSize=16)
+def jeans_two_ranks(mode_runs):
+    return mode_runs(False, 2)
 
 
 def mode_amplitude(snap):
@@ -113,17 +127,30 @@ def test_two_ranks_grow_the_mode_as_one(jeans, jeans_two_ranks):
         assert abs(two["E_tot"][k] - two["E_tot"][0]) <= drift_one + 4e-3 * one["E_kin"][k]
 
 
-def test_cold_dust_grows_at_the_free_fall_rate(cold_dust):
+def dust_mode(out, index):
+    """(time, mode amplitude, rms transverse velocity) of PartType1 in snapshot index."""
+    with h5py.File(out / f"snapshot_{index:03d}.hdf5") as f:
+        time = f["Header"].attrs["Time"]
+        x, v = f["PartType1/Coordinates"][:, 0], f["PartType1/Velocities"][...]
+    return time, 2.0 * np.mean(v[:, 0] * np.sin(K * x)), np.sqrt(np.mean(v[:, 1:] ** 2))
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_cold_dust_grows_at_the_free_fall_rate(mode_runs, ranks):
     # The collisionless particles' mode (TreePM with them as sources, their own steps) against
     # linear theory without pressure, gamma = sqrt(4 pi G rho): the lattice's sheet corrections
     # (O(1%), above), the third-order term (k xi)^2 ~ 2e-3 and KDK's error on their
-    # acceleration-limited steps; within 2% at every output, as for the gas.
+    # acceleration-limited steps; within 2% at every output, as for the gas. On two ranks (each
+    # owning the particles of its Peano-Hilbert half) the same bound, and the amplitude within
+    # 4e-3 of one rank's: the argument of test_two_ranks_grow_the_mode_as_one (mesh to roundoff,
+    # the short-range force within two tree errors, Cauchy-Schwarz on the projection).
     rate = np.sqrt(4.0 * np.pi * G)
+    out, one = mode_runs(True, ranks), mode_runs(True, 1)
     for index in (1, 2, 3):
-        with h5py.File(cold_dust / f"snapshot_{index:03d}.hdf5") as f:
-            time = f["Header"].attrs["Time"]
-            x, v = f["PartType1/Coordinates"][:, 0], f["PartType1/Velocities"][...]
-        amplitude = 2.0 * np.mean(v[:, 0] * np.sin(K * x))
+        time, amplitude, transverse = dust_mode(out, index)
         expected = XI0 * rate * np.sinh(rate * time)
         assert amplitude == pytest.approx(expected, rel=0.02), time
-        assert np.sqrt(np.mean(v[:, 1:] ** 2)) < 1e-3 * expected
+        assert transverse < 1e-3 * expected
+        one_time, one_amplitude, _ = dust_mode(one, index)
+        assert time == one_time
+        assert amplitude == pytest.approx(one_amplitude, rel=4e-3), time

@@ -5,7 +5,9 @@ with it to roundoff; a set psph cannot continue is refused with one line and exi
 writing nothing.
 
 The same bitwise continuation holds with self-gravity (a 2000-particle Evrard sphere: the potential
-and the relative opening criterion's old accelerations are particle fields of the set).
+and the relative opening criterion's old accelerations are particle fields of the set), and for
+collisionless particles on two ranks (a 2000-particle Hernquist halo: each rank saves and reads
+back the collisionless particles of its own segment with their steps).
 
 One thread per rank: psph is then deterministic, so any difference is a restart bug. The runs
 (params/sedov.param) stop at TimeMax 0.0102271 (10 Myr; 58 steps when written) with
@@ -30,6 +32,7 @@ from psph_tools.mpirun import mpirun_command
 from psph_tools.rank_comparison import compare_runs
 from psph_tools.param_file import physics_parameters
 from psph_tools.suite.evrard import evrard_ic_writer, evrard_params
+from psph_tools.suite.hernquist import hernquist_ic_writer, hernquist_params
 
 ROOT = Path(__file__).resolve().parents[2]
 PARAMS = physics_parameters(ROOT / "params" / "sedov.param") | {
@@ -45,6 +48,9 @@ TIMEOUT_S = 300
 ACROSS_RANKS_RTOL = 1e-10
 # Self-gravity: the Evrard sphere's first 0.2 time units (two output intervals, ~100 steps).
 EVRARD_PARAMS = evrard_params(0.02, "pressure-entropy", time_max=0.2)
+# Collisionless particles: a Hernquist halo (M = a = G = 1, eps 0.05 a) to t = 1.5 (0.28 of the
+# dynamical time at the half-mass radius, ~50 steps), snapshots every 0.5.
+HALO_PARAMS = hernquist_params(0.05, TimeMax=1.5, TimeBetSnapshot=0.5)
 
 
 @pytest.fixture(scope="module")
@@ -76,6 +82,19 @@ def evrard_ic(tmp_path_factory):
     path = tmp_path_factory.mktemp("evrard_ic") / "evrard_ic.hdf5"
     evrard_ic_writer(2000)(path)
     return path
+
+
+@pytest.fixture(scope="module")
+def halo_ic(tmp_path_factory):
+    path = tmp_path_factory.mktemp("halo_ic") / "halo_ic.hdf5"
+    hernquist_ic_writer(2000, seed=16)(path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def halo_reference_2(tmp_path_factory, halo_ic, run_psph):
+    """The pure N-body halo on 2 ranks (collisionless particles decomposed and exchanged)."""
+    return run_psph(tmp_path_factory.mktemp("halo_reference2"), halo_ic, ranks=2, **HALO_PARAMS)
 
 
 @pytest.fixture(scope="module")
@@ -177,11 +196,14 @@ def set_attrs(out, name="restart"):
 
 
 def particle_data(path):
-    """Header Time and every PartType0 dataset, rows sorted by ParticleIDs."""
+    """Header Time and every dataset of every PartType<k> group ("PartType<k>/<name>"), rows
+    sorted by ParticleIDs."""
+    data = {}
     with h5py.File(path, "r") as f:
-        gas = f["PartType0"]
-        order = np.argsort(gas["ParticleIDs"][...])
-        return {"Time": f["Header"].attrs["Time"]} | {k: v[...][order] for k, v in gas.items()}
+        for group in (name for name in f if name.startswith("PartType")):
+            order = np.argsort(f[group]["ParticleIDs"][...])
+            data |= {f"{group}/{k}": v[...][order] for k, v in f[group].items()}
+        return {"Time": f["Header"].attrs["Time"]} | data
 
 
 def assert_same_run(out, reference, context):
@@ -253,18 +275,35 @@ def test_sigkill_of_two_ranks_then_restart_on_two_is_bitwise(tmp_path, sedov_ic,
     assert_same_run(tmp_path / "out", reference_2, context)
 
 
+def kill_two_ranks_and_continue(tmp_path, ic, params, reference, rng, what):
+    """A 2-rank run of ic with params writing sets every SET_EVERY steps, killed after a random
+    step of the reference's, continued on 2 ranks: the same run as reference, bit for bit."""
+    kill_step = rng.randrange(SET_EVERY + 1, steps_of(reference))
+    context = f"{what}, SIGKILL of 2 ranks after step {kill_step}"
+    param_file = write_params(tmp_path, ic, params, RestartEveryNSteps=SET_EVERY)
+    interrupt(start(param_file, ranks=2), kill_step, signal.SIGKILL)
+    assert set_attrs(tmp_path / "out")["NumRanks"] == 2, context
+    restart(param_file, ranks=2)
+    assert_same_run(tmp_path / "out", reference, context)
+
+
 def test_sigkill_of_two_ranks_with_self_gravity_then_restart_on_two_is_bitwise(
         tmp_path, evrard_ic, evrard_reference_2, seed):
     # The gravity tree and what the ranks import of each other's are rebuilt from the restored
     # particles (in their saved order) at every force computation: nothing of them is saved.
-    rng = random.Random(seed + 8)
-    kill_step = rng.randrange(SET_EVERY + 1, steps_of(evrard_reference_2))
-    context = f"seed {seed}, self-gravity, SIGKILL of 2 ranks after step {kill_step}"
-    param_file = write_params(tmp_path, evrard_ic, EVRARD_PARAMS, RestartEveryNSteps=SET_EVERY)
-    interrupt(start(param_file, ranks=2), kill_step, signal.SIGKILL)
-    assert set_attrs(tmp_path / "out")["NumRanks"] == 2, context
-    restart(param_file, ranks=2)
-    assert_same_run(tmp_path / "out", evrard_reference_2, context)
+    kill_two_ranks_and_continue(tmp_path, evrard_ic, EVRARD_PARAMS, evrard_reference_2,
+                                random.Random(seed + 8), f"seed {seed}, self-gravity")
+
+
+def test_sigkill_of_two_ranks_with_collisionless_particles_then_restart_on_two_is_bitwise(
+        tmp_path, halo_ic, halo_reference_2, seed):
+    # Each rank's file holds the collisionless particles of its segment, in its order, with their
+    # steps; the run continues with the same decompositions (their cost is the saved bins) and the
+    # same trees, so every PartType1 dataset and the log are the uninterrupted run's bytes.
+    kill_two_ranks_and_continue(tmp_path, halo_ic, HALO_PARAMS, halo_reference_2,
+                                random.Random(seed + 9), f"seed {seed}, collisionless")
+    with h5py.File(halo_reference_2 / "snapshot_003.hdf5") as f:
+        assert list(f["Header"].attrs["NumPart_Total"]) == [0, 2000, 0, 0, 0, 0]
 
 
 def test_sigusr1_on_two_ranks_then_restart_on_two_is_bitwise(tmp_path, sedov_ic, reference_2,

@@ -494,6 +494,38 @@ TEST_F(ParallelIo, IcSlicesCoverTheFileInOrder) {
   EXPECT_EQ(mine.time, whole.time);
 }
 
+// Halo (type 1) and star (type 4) particles beside the gas, IDs above the gas's: each rank reads
+// its share of each type's group, the shares in rank order are the group's rows.
+TEST_F(ParallelIo, CollisionlessIcSlicesCoverEachTypeInOrder) {
+  const Particles all = global_particles(40, 13);
+  Collisionless c;
+  c.resize(101);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    c.id[i] = 1000 + 3 * i;  // none of the gas's: 13, then i 0x9E3779B97F4A7C15 + 13 mod 2^64
+    c.type[i] = i % 4 == 0 ? 4 : 1;
+    for (int a = 0; a < 3; ++a) c.pos[a][i] = 0.01 * static_cast<double>(i) + a;
+    c.mass[i] = 1.0 + 1e-3 * static_cast<double>(i);
+  }
+  const fs::path file = dir_ / "mixed.hdf5";
+  if (world_rank() == 0) write_snapshot(file, all, c, test_info());
+  MPI_Barrier(MPI_COMM_WORLD);
+  const InitialConditions whole = read_initial_conditions(file.string());
+  const InitialConditions mine = read_initial_conditions(file.string(), MPI_COMM_WORLD);
+  for (const int type : {1, 4}) {
+    const Collisionless want = whole.collisionless.of_type(type);
+    const Collisionless got = mine.collisionless.of_type(type);
+    const std::uint64_t n = want.size(), r = world_rank(), p = world_size();
+    ASSERT_EQ(got.size(), n * (r + 1) / p - n * r / p) << type;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got.id[k], want.id[n * r / p + k]);
+      EXPECT_EQ(got.pos[2][k], want.pos[2][n * r / p + k]);
+      EXPECT_EQ(got.mass[k], want.mass[n * r / p + k]);
+    }
+    EXPECT_EQ(gather_all(got.id), want.id) << type;
+  }
+  EXPECT_EQ(gather_all(mine.particles.id), whole.particles.id);
+}
+
 TEST_F(ParallelIo, GadgetBinaryIcIsSlicedLikeHdf5) {
   const Particles all = global_particles(50, 10);
   const fs::path file = dir_ / "ic.gadget";

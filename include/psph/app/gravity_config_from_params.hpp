@@ -17,17 +17,14 @@ void check_gravity_params(const params::ParamSet& params);
 using TypeCounts = std::array<std::uint64_t, gravity::num_particle_types>;
 
 // Throws InputError (naming the key) if the ICs hold collisionless particles without
-// SelfGravity 1, on more than one MPI rank (the domain does not distribute them yet) or in a
-// periodic box, or with SelfGravity 1 a type whose Softening<Type> is not given. Run after the
-// ICs are read, before any output.
-void check_particle_types(const params::ParamSet& params, const TypeCounts& counts,
-                          int num_ranks);
+// SelfGravity 1, or with SelfGravity 1 a type whose Softening<Type> is not given. counts: the
+// particles of each type on all ranks together. Run after the ICs are read, before any output.
+void check_particle_types(const params::ParamSet& params, const TypeCounts& counts);
 
 // Self-gravity settings from SelfGravity, GravityConstantInternal (0: G from the units),
 // TypeOfOpeningCriterion, ErrTolTheta, ErrTolForceAcc and the Softening<Type> keys given, and in
-// a periodic box PMGridSize, TreePMSplitScale and TreePMCutoff (the first check above but the
-// rank count applied; InputError for a periodic box that is not a cube or a cut-off beyond half
-// the mesh).
+// a periodic box PMGridSize, TreePMSplitScale and TreePMCutoff (check_gravity_params applied;
+// InputError for a periodic box that is not a cube or a cut-off beyond half the mesh).
 gravity::GravityConfig gravity_config_from_params(const params::ParamSet& params,
                                                   const Units& units, const Box& box);
 

@@ -18,14 +18,14 @@ struct ParticleTotals {
 
 // Count and compensated (Neumaier) sum of the masses of p.
 ParticleTotals particle_totals(const Particles& p);
-// The same for collisionless particles.
-ParticleTotals particle_totals(const Collisionless& c);
 // The same over the first `owned` particles of every rank: each rank's compensated sum and its
 // running error, gathered and summed again with compensation in rank order, alike on every
 // rank. Each partial is within (2u + n u^2) M_r of its exact sum and the second sum adds at most
 // 2u M, so the total stays within the bound same_total_mass() allows for; on one rank it is
 // bitwise particle_totals(p). Collective.
 ParticleTotals particle_totals(const Particles& p, std::size_t owned, const Reductions& ranks);
+// The same for the collisionless particles of every rank (on one rank, bitwise the serial sum).
+ParticleTotals particle_totals(const Collisionless& c, const Reductions& ranks);
 
 // Whether two Neumaier sums of the same positive masses, in any order, agree to their roundoff:
 // each is within (2u + N u^2) M of the exact sum (u = 2^-53), so they differ by less than

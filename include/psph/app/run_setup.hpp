@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "psph/core/box.hpp"
+#include "psph/core/reductions.hpp"
 #include "psph/core/units.hpp"
 #include "psph/gravity/gravity_config.hpp"
 #include "psph/hydro/energy_injection.hpp"
@@ -41,12 +42,16 @@ struct RunSetup {
 };
 
 // The box from BoxSize (one value: a cube; three: x y z) or, when BoxSize is absent, from the IC
-// header; throws InputError if neither gives one for a periodic run.
-Box resolve_box(const params::ParamSet& params, const InitialConditions& ic);
+// header; throws InputError if neither gives one for a periodic run. An open box given by neither
+// is the extent of the particles of every rank (ranks: those the ICs are spread over).
+// Collective.
+Box resolve_box(const params::ParamSet& params, const InitialConditions& ic,
+                const Reductions& ranks);
 
 // From initial conditions: also throws InputError if their thermal variable cannot start the
-// formulation (entropy A for one that evolves u).
-RunSetup make_run_setup(const params::ParamSet& params, const InitialConditions& ic);
+// formulation (entropy A for one that evolves u). Collective.
+RunSetup make_run_setup(const params::ParamSet& params, const InitialConditions& ic,
+                        const Reductions& ranks);
 // The same with a known box (a run continued from a restart set, which records it).
 RunSetup make_run_setup(const params::ParamSet& params, const Box& box);
 

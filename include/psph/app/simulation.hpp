@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "psph/app/conservation_log.hpp"
@@ -51,6 +52,7 @@ class Simulation {
   bool has_gas() const { return total_particles_ > 0; }  // else a pure N-body run
   void prepare(bool has_smoothing_length, ThermalVariable ic_thermal);
   void distribute();
+  void rebalance_collisionless();
   void initialize_thermal(ThermalVariable ic_thermal);
   void inject_energy();
   void sort_owned_in_tree_order();
@@ -81,11 +83,14 @@ class Simulation {
   void print_summary(double wall, long steps, long long updates) const;
   std::array<double, 8> gravity_totals() const;
   void print_domain_summary(const DomainCounters& c, long steps,
-                            const std::array<double, 8>& gravity) const;
+                            const std::array<double, 8>& gravity,
+                            const std::array<double, 2>& collisionless_held) const;
   std::vector<std::uint32_t> owned_all() const;
   ParticleTotals run_totals() const;  // gas of all ranks and collisionless: count and mass
   GhostSteps ghost_steps(const std::vector<std::uint32_t>& active);
   std::vector<double> work_per_particle() const;
+  std::vector<double> collisionless_work() const;
+  CollisionlessShare collisionless_share(std::span<const double> cost);
 
   // Restart hooks (restart_hooks.cpp).
   void restore_domain(std::optional<DomainState> saved, const Vec3Field& tree_build);
@@ -100,7 +105,7 @@ class Simulation {
   Domain& domain_;
   Particles p_;  // this rank's particles at [0, domain_.owned()), then the ghosts
   HierarchicalStepper stepper_;
-  Collisionless c_;  // the collisionless particles (gravity runs on one rank: all of them)
+  Collisionless c_;  // this rank's collisionless particles (of its Peano-Hilbert segment)
   CollisionlessStepper c_stepper_;  // their steps, on stepper_'s timeline
   Octree tree_;
   Vec3Field tree_build_pos_;           // positions (owned, ghosts) of the tree's last build

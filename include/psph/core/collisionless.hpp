@@ -14,7 +14,7 @@ namespace psph {
 // structure-of-arrays form, apart from the gas (Particles): they feel and exert gravity only, so
 // the hydro loops never see them (docs/architecture.md, "Collisionless particles"). The same
 // interface as Particles: every field is listed once in for_each_field(), with its name in
-// field_names (restart files), and resize() and append() act on all of them.
+// field_names (restart files), and resize(), permute() and append() act on all of them.
 struct Collisionless {
   std::vector<std::uint64_t> id;
   std::vector<std::uint8_t> type;  // GADGET particle type, 1..5
@@ -50,6 +50,8 @@ struct Collisionless {
   void append(const Collisionless& other);
   // The particles rows[0], rows[1], ... in that order.
   Collisionless select(std::span<const std::size_t> rows) const;
+  // Reorder every field so that new index k holds old index order[k] (size order.size()).
+  void permute(std::span<const std::uint32_t> order);
   // The particles of one type, in their order here.
   Collisionless of_type(int t) const;
 };

@@ -2,11 +2,14 @@
 // The domain layer: what the physics code knows of the ranks (docs/architecture.md,
 // "Parallelism"); its collectives go through the ranks layer (ranks/ranks.hpp).
 // Each rank owns the particles of one contiguous segment of the Peano-Hilbert key order, chosen
-// for equal cost (decompose), at indices [0, owned()) of its arrays; behind them, at
-// [owned(), owned() + ghosts()), it holds ghost copies of the other ranks' particles that can
-// interact with its own (build_halo). Physics loops run over owned indices only; the tree covers
-// owned and ghosts. Between phases update_ghosts() refreshes named fields of the ghosts. As a
-// Reductions it gives physics code global sums and extrema without a communicator.
+// for equal cost (decompose): the gas at indices [0, owned()) of its arrays and the collisionless
+// particles (GADGET types 1-5, a structure of their own) whose keys lie in the same segment, the
+// cut made on the cost of both together. Behind the gas, at [owned(), owned() + ghosts()), it
+// holds ghost copies of the other ranks' gas particles that can interact with its own
+// (build_halo; the collisionless particles have no ghosts: they only need gravity, whose tree
+// import is not a halo). Physics loops run over owned indices only; the tree covers owned and
+// ghosts. Between phases update_ghosts() refreshes named fields of the ghosts. As a Reductions it
+// gives physics code global sums and extrema without a communicator.
 #include <mpi.h>
 
 #include <cstdint>
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "psph/core/box.hpp"
+#include "psph/core/collisionless.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/core/reductions.hpp"
 #include "psph/domain/domain_state.hpp"
@@ -34,9 +38,18 @@ struct DomainOptions {
   int samples_per_rank = 0;      // key samples per rank for the first splitters; 0: 32
 };
 
+// The collisionless particles a decomposition moves with the gas: their structure, their steps
+// (indexed alike) and the cost of each (empty: none). particles null: a gas-only decomposition.
+struct CollisionlessShare {
+  Collisionless* particles = nullptr;
+  ParticleSteps* steps = nullptr;
+  std::span<const double> cost;
+};
+
 // Communication per run, summed over ranks by totals().
 struct DomainCounters {
   std::uint64_t exchanges = 0, exchanged_particles = 0, exchange_bytes = 0;
+  std::uint64_t exchanged_collisionless = 0, collisionless_exchange_bytes = 0;
   std::uint64_t halo_builds = 0, halo_widenings = 0, ghosts = 0, halo_records = 0;
   std::uint64_t halo_bytes = 0, ghost_update_bytes = 0, changed_record_bytes = 0;
   std::uint64_t halo_keeps = 0;  // steps that kept the halo (drifted ghosts) instead of a build
@@ -55,16 +68,23 @@ class Domain : public Reductions {
 
   // --- decomposition ---
   // Moves every particle (with its step state) to the rank whose Peano-Hilbert segment holds it,
-  // the segments of equal total cost (cost[i] of particle i; empty: 1 each). Checks count and
-  // mass (exchange.hpp). Drops the ghosts first. Does nothing on one rank. Collective.
-  void decompose(Particles& p, ParticleSteps& steps, const Box& box, std::span<const double> cost);
-  // max / mean over ranks of the summed cost of the owned particles. Collective.
-  double imbalance(std::span<const double> cost) const;
-  // decompose() if imbalance(cost) > DomainImbalanceLimit; true if it did. Collective.
-  bool rebalance(Particles& p, ParticleSteps& steps, const Box& box, std::span<const double> cost);
+  // the segments of equal total cost (cost[i] of gas particle i; empty: 1 each): the gas and,
+  // with c, the collisionless particles, on one key grid (over the bounding box of both) and one
+  // set of splitters chosen on the cost of both (c.cost[k] of collisionless particle k; empty: 1
+  // each). Checks count and mass of each exchange (exchange.hpp). Drops the ghosts first. Does
+  // nothing on one rank. Collective.
+  void decompose(Particles& p, ParticleSteps& steps, const Box& box, std::span<const double> cost,
+                 const CollisionlessShare& c = {});
+  // max / mean over ranks of the summed cost of the owned gas particles and the collisionless
+  // ones. Collective.
+  double imbalance(std::span<const double> cost, std::span<const double> c_cost = {}) const;
+  // decompose() if imbalance(cost, c.cost) > DomainImbalanceLimit; true if it did. Collective.
+  bool rebalance(Particles& p, ParticleSteps& steps, const Box& box, std::span<const double> cost,
+                 const CollisionlessShare& c = {});
   // Keeps the slice [r N / R, (r + 1) N / R) of a particle set (and its steps) that every rank
   // holds alike.
   void keep_slice(Particles& p, ParticleSteps& steps) const;
+  void keep_slice(Collisionless& c, ParticleSteps& steps) const;
 
   // --- halo ---
   // Appends the ghosts to this rank's particles p (which must hold none). On one rank: none.

@@ -1,5 +1,6 @@
 #pragma once
-// Moving whole particles between ranks (MPI_Alltoallv of particle records), with the check that
+// Moving whole particles between ranks (MPI_Alltoallv of particle records: the gas, Particles, or
+// the collisionless particles, Collisionless, each with its step state), with the check that
 // nothing was lost, duplicated or altered: every rank declares to each destination the count and
 // a mass checksum of the block it sends, the receiver verifies the block, and the global count and
 // checksum after the exchange must equal those before. The checksum is the sum modulo 2^64 of the
@@ -8,6 +9,7 @@
 #include <optional>
 #include <span>
 
+#include "psph/core/collisionless.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/ranks/ranks.hpp"
 #include "psph/timestep/particle_steps.hpp"
@@ -30,8 +32,9 @@ struct ExchangeVolume {
 // Sends particle i (of p.size(), with its step state) to rank dest[i]. On return p and steps
 // hold this rank's particles: the blocks of ranks 0, 1, ... in turn, each in its sender's order.
 // Collective. Throws RunError on every rank, naming the sending and receiving ranks, if a block
-// or the global count or mass differs from what was sent.
-ExchangeVolume exchange_particles(const Ranks& ranks, Particles& p, ParticleSteps& steps,
+// or the global count or mass differs from what was sent. P: Particles or Collisionless.
+template <class P>
+ExchangeVolume exchange_particles(const Ranks& ranks, P& p, ParticleSteps& steps,
                                   std::span<const int> dest,
                                   const std::optional<ExchangeFault>& fault = {});
 

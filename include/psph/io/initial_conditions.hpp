@@ -18,7 +18,7 @@ namespace psph {
 struct InitialConditions {
   std::string file;      // the file actually read (path, or path + ".hdf5")
   Particles particles;   // gas: id, pos, vel, mass, h and the thermal variable; other fields 0
-  Collisionless collisionless;  // types 1-5, whole on every rank: id, type, pos, vel, mass
+  Collisionless collisionless;  // types 1-5, this rank's share: id, type, pos, vel, mass
   ThermalVariable thermal = ThermalVariable::energy;  // u in .internal_energy, A in .entropy
   bool has_smoothing_length = false;      // false: h = 0, to be found by the density loop
   std::optional<std::array<double, 3>> box_size;  // Header BoxSize (a scalar is a cube)
@@ -45,10 +45,12 @@ InitialConditions read_initial_conditions(const std::string& path);
 // The same, collective over comm: each rank reads only its slice, the rows [N r / size,
 // N (r + 1) / size) of the file (r its rank, N the particle count), by independent hyperslab
 // reads, and returns them as .particles in file order (.first_row and .total_count say where they
-// lie). Every check of the serial read is made, duplicate IDs across slices included (an MPI
-// sample sort of the IDs), and an error found on any rank is thrown on every rank: the InputError
-// of the first bad dataset and, in it, of the lowest rank, i.e. the message a serial read gives.
-// GADGET binary ICs are read whole by every rank, which then keeps its slice.
+// lie); likewise the slice of each collisionless type's rows as .collisionless. Every check of
+// the serial read is made, duplicate IDs across slices included (an MPI sample sort of the IDs),
+// and an error found on any rank is thrown on every rank: the InputError of the first bad
+// dataset and, in it, of the lowest rank, i.e. the message a serial read gives.
+// GADGET binary ICs are read whole by every rank, which then keeps its slice of the gas and of
+// the collisionless particles.
 InitialConditions read_initial_conditions(const std::string& path, MPI_Comm comm);
 
 // For a periodic box, throws psph::InputError naming the first particle ID outside [0, L) and

@@ -24,6 +24,8 @@ class CollisionlessStepper {
                        const Box& box, std::size_t n);
 
   const ParticleSteps& steps() const { return steps_; }
+  // The step state itself, for the domain layer to move with the particles.
+  ParticleSteps& steps_to_move() { return steps_; }
   void restore(ParticleSteps steps) { steps_ = std::move(steps); }
   // The particles whose steps end at tick now, in increasing index order.
   std::vector<std::uint32_t> active(Tick now) const { return steps_.active_at(now); }
