@@ -154,3 +154,5 @@ def test_cold_dust_grows_at_the_free_fall_rate(mode_runs, ranks):
         one_time, one_amplitude, _ = dust_mode(one, index)
         assert time == one_time
         assert amplitude == pytest.approx(one_amplitude, rel=4e-3), time
+        print(f"cold dust, {ranks} ranks, t = {time:.1f}: amplitude / linear theory "
+              f"{amplitude / expected:.5f}, / one rank's - 1 {amplitude / one_amplitude - 1:.1e}")

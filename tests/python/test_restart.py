@@ -28,6 +28,7 @@ import numpy as np
 import pytest
 
 from conftest import psph_binary
+from psph_tools import evrard
 from psph_tools.mpirun import mpirun_command
 from psph_tools.rank_comparison import compare_runs
 from psph_tools.param_file import physics_parameters
@@ -355,6 +356,32 @@ def test_one_rank_set_continues_on_two_ranks(tmp_path, sedov_ic, reference, seed
     restart(param_file, ranks=2)
     assert_close_run(tmp_path / "out", reference, context)
     assert set_attrs(tmp_path / "out")["NumRanks"] == 2, context
+
+
+def test_one_rank_set_of_collisionless_particles_continues_on_two_ranks(tmp_path, halo_ic,
+                                                                       halo_reference_2, seed):
+    # Every rank reads the one file whole, keeps a share of the collisionless particles and the
+    # domain decomposes them anew. The forces then are the two-rank walk's, not the set's one-rank
+    # one: the run is not the reference's to roundoff but to the tree's error. The energy at every
+    # output time within (1 + sqrt(2)) 1e-3 |E_pot| of the 2-rank reference's (each potential
+    # within 1e-3 of the direct sum on one rank, sqrt(2) 1e-3 on two: test_hernquist_run), every
+    # particle written once.
+    rng = random.Random(seed + 10)
+    kill_step = rng.randrange(SET_EVERY + 1, steps_of(halo_reference_2) - 1)
+    context = f"seed {seed}, collisionless, SIGKILL after step {kill_step}, restart on 2 ranks"
+    param_file = write_params(tmp_path, halo_ic, HALO_PARAMS, RestartEveryNSteps=SET_EVERY)
+    interrupt(start(param_file), kill_step, signal.SIGKILL)
+    assert set_attrs(tmp_path / "out")["NumRanks"] == 1, context
+    restart(param_file, ranks=2)
+    out = tmp_path / "out"
+    assert set_attrs(out)["NumRanks"] == 2, context
+    assert snapshot_times(out) == snapshot_times(halo_reference_2), context
+    times = snapshot_times(out)
+    got, want = (evrard.synchronised_energies(o, times) for o in (out, halo_reference_2))
+    bound = (1.0 + np.sqrt(2.0)) * 1e-3 * np.abs(want["E_pot"])
+    assert np.all(np.abs(got["E_tot"] - want["E_tot"]) <= bound), (context, got["E_tot"])
+    with h5py.File(out / "snapshot_003.hdf5") as f:
+        assert np.array_equal(f["PartType1/ParticleIDs"][...], np.arange(1, 2001)), context
 
 
 def test_sigusr1_through_mpirun_then_one_rank(tmp_path, sedov_ic, reference_2, seed):
