@@ -42,7 +42,7 @@ class SelfGravity {
   ~SelfGravity();
 
   // Sources: the gas particles [0, owned) of p (behind them: ghosts, not sources) and every one
-  // of c, on every rank. For each of `active` (gas): acc += a_grav, for each of `active_c`
+  // of c (this rank's). For each of `active` (gas): acc += a_grav, for each of `active_c`
   // (collisionless): acc = a_grav; for both potential = phi and grav_acc_old = |a_grav|. A
   // particle with grav_acc_old 0 (no earlier force) is walked with the geometric criterion
   // ErrTolTheta, as GADGET-2's first force. Collective over the ranks.
