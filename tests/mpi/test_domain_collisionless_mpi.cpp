@@ -1,7 +1,8 @@
 // The domain layer's decomposition of gas and collisionless particles together (run by ctest
 // under mpirun): one Peano-Hilbert cut for both, chosen on their joint cost, every collisionless
-// record (fields and step state) moved intact to the rank of its key, the exchange checks of the
-// collisionless rows (a fault named as theirs), and keep_slice of a set every rank holds alike.
+// record (fields and step state) moved intact and once to the rank of its key; the exchange
+// checks of the collisionless rows (a fault named as theirs), and keep_slice of a set every rank
+// holds alike.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -120,7 +121,7 @@ TEST(DomainCollisionlessMpi, BothSetsAreCutIntoTheSameOrderedSegmentsOfEqualCoun
   if (w.size > 1) EXPECT_GT(domain.imbalance(ones), 1.2);
 }
 
-TEST(DomainCollisionlessMpi, RecordsArriveWholeAtTheRankOfTheirKey) {
+TEST(DomainCollisionlessMpi, EveryCollisionlessRecordArrivesWholeAndOnce) {
   const World w;
   Domain domain(MPI_COMM_WORLD);
   ParticleSteps steps, c_steps;
