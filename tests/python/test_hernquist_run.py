@@ -6,6 +6,8 @@ halo's first steps and the mixed run on several MPI ranks (docs/gravity.md, "On 
 The issue's criterion at 1e4 particles over 10 dynamical times is scripts/suite hernquist's
 (docs/gravity.md has its numbers); these runs take seconds.
 """
+import shutil
+
 import h5py
 import numpy as np
 import pytest
@@ -279,6 +281,25 @@ def test_gas_and_collisionless_feel_each_other(tmp_path_factory, run_psph, mixed
     assert evrard.energy_drift(e) < 2e-3
     print(f"mixed run, {ranks} ranks: potential max error {error:.2e}, energy drift "
           f"{evrard.energy_drift(e):.2e}")
+
+
+def test_open_box_without_box_size_spans_the_particles_of_every_rank(tmp_path_factory, run_psph,
+                                                                    mixed_ic):
+    # Without BoxSize (header 0: absent, as GADGET writes it for open boundaries) the box is the
+    # particles' extent; on two ranks each holds a share of the collisionless particles (the gas,
+    # without smoothing lengths, is read whole), so the extent is reduced over the ranks: the
+    # snapshot's BoxSize is the one-rank one and that of all particles of the file.
+    ic, _ = mixed_ic
+    path = tmp_path_factory.mktemp("no_box") / "mixed.hdf5"
+    shutil.copy(ic, path)
+    with h5py.File(path, "a") as f:
+        f["Header"].attrs["BoxSize"] = 0.0
+        pos = np.concatenate([f[f"PartType{k}/Coordinates"][...] for k in (0, 1, 4)])
+    extent = np.ptp(pos, axis=0)
+    for ranks in (1, 2):
+        out = mixed_run(tmp_path_factory, run_psph, path, f"no_box{ranks}", 0.01, ranks)
+        with h5py.File(snapshots(out)[0]) as f:
+            assert np.array_equal(f["Header"].attrs["BoxSize"], extent), ranks
 
 
 def test_continued_mixed_run_is_bitwise_the_uninterrupted_one(tmp_path_factory, run_psph,
