@@ -98,7 +98,7 @@ def test_every_problem_makes_ics_and_parameters_psph_accepts(name, tmp_path):
     spec = specs[0]
     spec = replace(spec, params={**spec.params, "TimeMax": spec.params.get("TimeBegin", 0.0),
                                  "TimeBetSnapshot": 0})
-    ranks = min(2, spec.max_ranks or 2)  # evrard, hernquist: self-gravity runs on one rank
+    ranks = min(2, spec.max_ranks or 2)  # evrard: its suite runs on one rank
     result = run(spec, tmp_path / spec.label, psph_binary(), ranks, name, io.StringIO())
     assert result.ok, result.error
     assert [s.name for s in result.snapshots()] == ["snapshot_000.hdf5"]

@@ -111,7 +111,7 @@ class Hernquist(Problem):
     def runs(self, size, formulations):
         particles, softening = SIZES[size]
         return [RunSpec("halo", hernquist_ic_writer(particles), hernquist_params(softening),
-                        context={"softening": softening}, max_ranks=1)]
+                        context={"softening": softening})]
 
     def analyse(self, results, out_dir):
         runs = {}
