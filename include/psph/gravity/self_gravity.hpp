@@ -44,7 +44,7 @@ class SelfGravity {
   ~SelfGravity();
 
   // Sources: the gas particles [0, owned) of p (behind them: ghosts, not sources) and every one
-  // of c, on every rank. For each of `active` (gas): acc += a_grav, for each of `active_c`
+  // of c (this rank's). For each of `active` (gas): acc += a_grav, for each of `active_c`
   // (collisionless): acc = a_grav, a_grav the tree's field (TreePM: its short-range part); for
   // both potential = phi + potential_pm and grav_acc_old = |a_grav + acc_pm| (the whole field). A
   // particle with grav_acc_old 0 (no earlier force) is walked with the geometric criterion
