@@ -105,7 +105,9 @@ TEST(DomainCollisionlessMpi, BothSetsAreCutIntoTheSameOrderedSegmentsOfEqualCoun
   domain.decompose(p, steps, unit_box, {}, {.particles = &c, .steps = &c_steps, .cost = {}});
   EXPECT_EQ(domain.sum(static_cast<long long>(p.size())), 6000);
   EXPECT_EQ(domain.sum(static_cast<long long>(c.size())), 14000);
-  if (w.size > 1) EXPECT_EQ(domain.owned(), p.size());  // (one rank: decompose does nothing)
+  if (w.size > 1) {  // (one rank: decompose does nothing)
+    EXPECT_EQ(domain.owned(), p.size());
+  }
   // One segment per rank for both sets: the key ranges of the ranks do not overlap.
   const auto all = key_ranges(p, c, w.size);
   for (int q = 0; q + 1 < w.size; ++q)
@@ -118,7 +120,9 @@ TEST(DomainCollisionlessMpi, BothSetsAreCutIntoTheSameOrderedSegmentsOfEqualCoun
   // ignored the collisionless particles would have balanced it instead.
   const std::vector<double> ones(p.size(), 1.0), c_ones(c.size(), 1.0);
   EXPECT_LE(domain.imbalance(ones, c_ones), 1.001);
-  if (w.size > 1) EXPECT_GT(domain.imbalance(ones), 1.2);
+  if (w.size > 1) {
+    EXPECT_GT(domain.imbalance(ones), 1.2);
+  }
 }
 
 TEST(DomainCollisionlessMpi, EveryCollisionlessRecordArrivesWholeAndOnce) {
