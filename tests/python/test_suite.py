@@ -6,6 +6,7 @@ import io
 import json
 import os
 import subprocess
+import sys
 from dataclasses import replace
 
 import h5py
@@ -270,6 +271,24 @@ def test_kh_fig3_and_fig4_at_ci_write_their_figures_and_metrics(kh_figure_pages,
         assert r["mode_amplitude"][0] == pytest.approx(1.0, abs=0.02), label
         assert all(1.0 / 3.0 < a < 3.0 for a in r["mode_amplitude"]), label
         assert np.isfinite(r["growth_rate_over_linear"]) and np.isfinite(r["final_mixed_fraction"])
+
+
+def test_kh_mode_script_measures_snapshots_as_the_suite_does(kh_figure_pages, tmp_path):
+    """scripts/kh_mode.py (the suite's measure for any code's snapshots of a suite IC) gives the
+    suite's own mode amplitudes and growth rate for the kh-fig3 ci run: the same functions on
+    the same files, so equal to roundoff."""
+    out, procs = kh_figure_pages
+    assert procs["kh-fig3"].returncode == 0, procs["kh-fig3"].stderr
+    run = out / "kh-fig3" / "runs" / "morris-monaghan"
+    result = tmp_path / "mode.json"
+    subprocess.run([sys.executable, str(ROOT / "scripts" / "kh_mode.py"), "--target", "kh-fig3",
+                    "--size", "ci", str(run / "ic.hdf5"), *map(str, sorted((run / "out").glob("snapshot_*.hdf5"))),
+                    "--json", str(result)], check=True, capture_output=True, text=True, timeout=300)
+    mine = json.loads(result.read_text())
+    suite = json.loads((out / "kh-fig3" / "metrics.json").read_text())["runs"]["morris-monaghan"]
+    for key in ("t_over_tau", "mode_amplitude", "mode_amplitude_dense", "mode_amplitude_light"):
+        np.testing.assert_allclose(mine[key], suite[key], rtol=1e-12, atol=0, err_msg=key)
+    assert mine["growth_rate_over_linear"] == pytest.approx(suite["growth_rate_over_linear"], rel=1e-12)
 
 
 def test_suite_ci_sizes_of_sod_sedov_and_kh_share_one_index_page(ci_pages):
