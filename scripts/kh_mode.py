@@ -16,7 +16,6 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from psph_tools.kh import fit_growth_rate  # noqa: E402
 from psph_tools.suite import kh  # noqa: E402
 
 
@@ -24,14 +23,12 @@ def measure(target, size, seed, ic, snapshots, num_ngb):
     """Series and fitted rates of the snapshots (a dict, as run_measures's metrics)."""
     variant = {name: v for v, name in kh.NAMES.items()}[target]
     setup = replace(kh.kh_setup(variant, size), seed=seed)
-    dense = kh.dense_ids(ic)
-    rows = sorted(kh.snapshot_measures(s, setup, dense, num_ngb) for s in snapshots)
-    t, amplitude, dense_amplitude, light_amplitude = (list(c) for c in list(zip(*rows))[:4])
-    rate, error = fit_growth_rate(t, amplitude, kh.FIT_WINDOW)
-    return {"t_over_tau": t, "mode_amplitude": amplitude, "mode_amplitude_dense": dense_amplitude,
-            "mode_amplitude_light": light_amplitude, "growth_rate_over_linear": rate,
-            "growth_rate_error": error,
-            "growth_rate_over_seed_linear": rate / kh.seed_linear_rate(setup, t)}
+    t, amplitude, dense_amplitude, light_amplitude = kh.measure_series(
+        snapshots, setup, kh.dense_ids(ic), num_ngb)[:4]
+    return {"t_over_tau": t.tolist(), "mode_amplitude": amplitude.tolist(),
+            "mode_amplitude_dense": dense_amplitude.tolist(),
+            "mode_amplitude_light": light_amplitude.tolist(),
+            **kh.growth_metrics(t, amplitude, setup)}
 
 
 def main(argv=None):

@@ -183,10 +183,7 @@ void Simulation::rebuild_neighbourhood(bool reorder) {
 void Simulation::rebalance_and_rebuild(bool reorder) {
   bool moved = false, keep = false;
   timers_.time("domain", [&] {
-    const std::vector<double> c_work = collisionless_work();
-    moved = domain_.num_ranks() > 1 &&
-            domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle(),
-                              collisionless_share(c_work));
+    moved = rebalance();
     keep = !moved && !reorder && domain_.keep_halo(p_);
   });
   if (keep) return;
@@ -207,12 +204,13 @@ void Simulation::distribute() {
   });
 }
 
-// A pure N-body run's step boundary: a new decomposition if the work is out of balance.
-void Simulation::rebalance_collisionless() {
-  timers_.time("domain", [&] {
-    const std::vector<double> c_work = collisionless_work();
-    domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, {}, collisionless_share(c_work));
-  });
+// A new decomposition of the gas and collisionless particles if their work is out of balance
+// (Domain::rebalance); true if it was made. Nothing on one rank.
+bool Simulation::rebalance() {
+  if (domain_.num_ranks() == 1) return false;
+  const std::vector<double> c_work = collisionless_work();
+  return domain_.rebalance(p_, stepper_.steps_to_move(), setup_.box, work_per_particle(),
+                           collisionless_share(c_work));
 }
 
 // The density of `owned`, with the halo widened and the loop redone from the same h if some
@@ -429,8 +427,8 @@ void Simulation::step() {
   time_ = stepper_.time();
   if (has_gas())
     rebalance_and_rebuild(refit_tree());
-  else if (domain_.num_ranks() > 1)
-    rebalance_collisionless();
+  else if (domain_.num_ranks() > 1)  // a pure N-body run
+    timers_.time("domain", [&] { rebalance(); });
   const std::vector<std::uint32_t> active = stepper_.active(domain_.owned());
   const std::vector<std::uint32_t> active_c = c_stepper_.active(stepper_.now());
   const bool pm_end = pm_ && pm_->due(stepper_.now());

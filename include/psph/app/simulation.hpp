@@ -53,7 +53,7 @@ class Simulation {
   bool has_gas() const { return total_particles_ > 0; }  // else a pure N-body run
   void prepare(bool has_smoothing_length, ThermalVariable ic_thermal);
   void distribute();
-  void rebalance_collisionless();
+  bool rebalance();
   void initialize_thermal(ThermalVariable ic_thermal);
   void inject_energy();
   void sort_owned_in_tree_order();

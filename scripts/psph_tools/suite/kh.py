@@ -314,22 +314,34 @@ def wrap_time(t, overturned):
     return float(t[hits[0]]) if hits.size else None
 
 
+def measure_series(snapshots, setup, dense, num_ngb):
+    """snapshot_measures of each snapshot, in time order, as its columns: t / tau_KH, the mode
+    amplitude of all particles, of the dense and of the light phase, the mixed and the
+    overturned fraction."""
+    return np.array(sorted(snapshot_measures(s, setup, dense, num_ngb) for s in snapshots)).T
+
+
+def growth_metrics(t, amplitude, setup):
+    """The mode's growth rate fitted over FIT_WINDOW (per tau_KH: linear theory gives 1), its
+    error, and its ratio to linear theory's for the seed of setup."""
+    rate, error = fit_growth_rate(t, amplitude, FIT_WINDOW)
+    return {"growth_rate_over_linear": rate, "growth_rate_error": error,
+            "growth_rate_over_seed_linear": rate / seed_linear_rate(setup, t)}
+
+
 def run_measures(result):
     """Metrics of one run: its series against t / tau_KH and the numbers fitted to them."""
     ctx = result.spec.context
-    snaps = result.snapshots()
     dense = dense_ids(result.directory / "ic.hdf5")
-    rows = np.array([snapshot_measures(s, ctx["setup"], dense, ctx["num_ngb"]) for s in snaps])
-    t, amplitude, amplitude_dense, amplitude_light, mixed, overturned = rows.T
-    rate, error = fit_growth_rate(t, amplitude, FIT_WINDOW)  # per tau_KH: linear theory gives 1
+    t, amplitude, amplitude_dense, amplitude_light, mixed, overturned = measure_series(
+        result.snapshots(), ctx["setup"], dense, ctx["num_ngb"])
     late, late_error = fit_growth_rate(t, amplitude, LATE_WINDOW)
     wrapped = wrap_time(t, overturned)
     metrics = {"t_over_tau": t.tolist(), "mode_amplitude": amplitude.tolist(),
                "mode_amplitude_dense": amplitude_dense.tolist(),
                "mode_amplitude_light": amplitude_light.tolist(),
                "mixed_fraction": mixed.tolist(), "overturned_fraction": overturned.tolist(),
-               "growth_rate_over_linear": rate, "growth_rate_error": error,
-               "growth_rate_over_seed_linear": rate / seed_linear_rate(ctx["setup"], t),
+               **growth_metrics(t, amplitude, ctx["setup"]),
                "late_growth_rate_over_linear": late, "late_growth_rate_error": late_error,
                "phase_growth_rate_over_linear": {
                    phase: list(fit_growth_rate(t, m, FIT_WINDOW))
