@@ -66,7 +66,7 @@ struct Workload {
     p.permute(tree.order());
     tree.relabel_in_tree_order();
     initialize_alpha(p, cfg.viscosity);
-    synchronize_predicted(p, all, evolved_field(cfg.formulation));
+    synchronize_predicted(p, all, evolved_field(cfg));
     solver->density(p, tree, box, all);  // converged h: the state after a previous step
     h_converged = p.h;
   }

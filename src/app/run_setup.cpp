@@ -64,7 +64,7 @@ Injection injection(const params::ParamSet& params, const Box& box) {
 void check_ic_thermal(const params::ParamSet& params, const HydroConfig& hydro,
                       ThermalVariable ic_thermal) {
   if (hydro.eos == EquationOfState::isothermal || ic_thermal != ThermalVariable::entropy ||
-      evolved_field(hydro.formulation).variable == ThermalVariable::entropy)
+      evolved_field(hydro).variable == ThermalVariable::entropy)
     return;
   throw InputError(fmt::format("{}: SphFormulation: {} evolves u, but the ICs give entropy A; "
                                "give InternalEnergy (u) in the IC file",

@@ -92,13 +92,17 @@ ParticleTotals Simulation::run_totals() const {
 
 std::vector<std::uint32_t> Simulation::collisionless_all() const { return first_indices(c_.size()); }
 
-// The limiter's bins of the owned particles reach the ghosts; only the active particles' differ
-// from the bins the ghosts already hold (their owners' step state), so only theirs are sent.
+// The limiter's bins and signal velocities of the owned particles reach the ghosts; only the
+// active particles' differ from the values the ghosts already hold (their owners' step state),
+// so only theirs are sent.
 GhostSteps Simulation::ghost_steps(const std::vector<std::uint32_t>& active) {
   auto flags = std::make_shared<std::vector<std::uint8_t>>(domain_.owned(), 0);
   for (const std::uint32_t i : active) (*flags)[i] = 1;
   return {.owned = domain_.owned(),
           .share = [this, flags](std::vector<int>& v) { domain_.update_ghosts<int>({&v}, *flags); },
+          .share_real = [this, flags](std::vector<double>& v) {
+            domain_.update_ghosts<double>({&v}, *flags);
+          },
           .active = {}};
 }
 
@@ -242,8 +246,9 @@ void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub
     density_within_halo(owned);
     // What the density loop writes (alpha: raised by the Cullen & Dehnen indicator).
     const std::initializer_list<std::vector<double>*> fields{
-        &p_.h,        &p_.weight,   &p_.y,           &p_.ytilde, &p_.gradh,  &p_.density,
-        &p_.num_ngb,  &p_.pressure, &p_.sound_speed, &p_.div_v,  &p_.curl_v, &p_.alpha};
+        &p_.h,       &p_.weight,   &p_.y,           &p_.ytilde, &p_.y_rate, &p_.gradh,
+        &p_.density, &p_.num_ngb,  &p_.pressure,    &p_.sound_speed, &p_.div_v, &p_.curl_v,
+        &p_.alpha};
     if (!sub_step) {
       domain_.update_ghosts<double>(fields);
     } else {  // only the particles of the density set changed
@@ -315,7 +320,7 @@ void Simulation::initialize_thermal(ThermalVariable ic_thermal) {
     initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(owned_all(), false); }, domain_,
                              domain_.owned());
   } else if (ic_thermal == ThermalVariable::entropy) {  // make_run_setup refused them unless A is evolved
-    p_.thermal_pred = evolved_field(setup_.hydro.formulation).of(p_);
+    p_.thermal_pred = evolved_field(setup_.hydro).of(p_);
   } else {
     domain_.collectively([&] { require_positive_internal_energy(p_, domain_.owned()); });
     initialize_thermal_state(p_, setup_.hydro, [&] { density_phase(owned_all(), false); }, domain_,
@@ -469,7 +474,9 @@ void Simulation::write_snapshot() {
     info.kernel = std::string(kernel_name(setup_.hydro.kernel));
     info.num_ngb = setup_.hydro.num_ngb;
     info.parameters = setup_.parameters;
-    info.evolved = evolved_field(setup_.hydro.formulation).variable;
+    const EvolvedField evolved = evolved_field(setup_.hydro);
+    info.evolved = evolved.variable;
+    info.kick_exponent = evolved.kick_exponent;
     info.write_acceleration = info.write_thermal_rate = setup_.output_accelerations;
     info.write_potential = gravity_.has_value();
     info.write_long_range = info.write_acceleration && pm_.has_value();

@@ -21,12 +21,13 @@ constexpr std::array<std::pair<Vector, const char*>, 6> vector_names{{
     {&Particles::pos, "pos"}, {&Particles::vel, "vel"}, {&Particles::acc, "acc"},
     {&Particles::vel_pred, "vel_pred"}, {&Particles::drive_acc, "drive_acc"},
     {&Particles::acc_pm, "acc_pm"}}};
-constexpr std::array<std::pair<Scalar, const char*>, 22> scalar_names{{
+constexpr std::array<std::pair<Scalar, const char*>, 23> scalar_names{{
     {&Particles::mass, "mass"}, {&Particles::entropy, "entropy"},
     {&Particles::internal_energy, "internal_energy"}, {&Particles::h, "h"},
     {&Particles::density, "density"}, {&Particles::num_ngb, "num_ngb"},
     {&Particles::weight, "weight"}, {&Particles::y, "y"}, {&Particles::ytilde, "ytilde"},
-    {&Particles::gradh, "gradh"}, {&Particles::pressure, "pressure"},
+    {&Particles::y_rate, "y_rate"}, {&Particles::gradh, "gradh"},
+    {&Particles::pressure, "pressure"},
     {&Particles::sound_speed, "sound_speed"}, {&Particles::div_v, "div_v"},
     {&Particles::curl_v, "curl_v"}, {&Particles::alpha, "alpha"},
     {&Particles::dthermal_dt, "dthermal_dt"}, {&Particles::vsig_max, "vsig_max"},

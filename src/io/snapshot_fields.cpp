@@ -1,12 +1,24 @@
 #include "psph/io/snapshot_fields.hpp"
 
 #include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
 
 namespace psph {
 
 namespace {
 
 using When = SnapshotField::When;
+
+// dA/dt from the rate of the kicked power s = A^e (EvolvedField): dA/dt = A^(1-e) ds/dt / e.
+std::vector<double> entropy_rate(const Particles& p, std::size_t n, const SnapshotInfo& info) {
+  const double e = info.kick_exponent;
+  std::vector<double> rate(p.dthermal_dt.begin(), p.dthermal_dt.begin() + n);
+  if (e != 1.0)
+    for (std::size_t i = 0; i < n; ++i) rate[i] *= std::pow(p.entropy[i], 1.0 - e) / e;
+  return rate;
+}
 
 // Descriptions are free text after the units in VarDescription: they must not contain the unit
 // names U_M, U_L, U_T, U_V or "[K]", which pynbody would parse as units.
@@ -31,7 +43,7 @@ const std::array fields{
                   "artificial-viscosity coefficient"},
     SnapshotField{"Acceleration", "Accelerations", &Particles::acc, {0, 1, -2}, 0, "acceleration",
                   When::acceleration},
-    SnapshotField{"RateOfChangeOfEntropy", "RatesOfChangeOfEntropy", &Particles::dthermal_dt,
+    SnapshotField{"RateOfChangeOfEntropy", "RatesOfChangeOfEntropy", &entropy_rate,
                   {1, -1, -3}, -1, "dA/dt", When::entropy_rate},
     SnapshotField{"RateOfChangeOfInternalEnergy", "RatesOfChangeOfInternalEnergy",
                   &Particles::dthermal_dt, {0, 2, -3}, 0, "du/dt", When::energy_rate},

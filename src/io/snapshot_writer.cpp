@@ -110,35 +110,48 @@ void check_fields(const P& p, std::size_t n, std::span<const SnapshotFieldOf<P>>
     if (!f.wanted(info)) continue;
     std::visit(
         [&](auto member) {
-          const auto& field = p.*member;
-          if constexpr (std::is_same_v<std::decay_t<decltype(field)>, Vec3Field>) {
-            for (const auto& c : field)
-              check_length(c.size(), n, path, group, f.name_in(info.format));
+          if constexpr (std::is_same_v<decltype(member), typename SnapshotFieldOf<P>::Derived>) {
+            return;  // computed from fields the table lists
           } else {
-            check_length(field.size(), n, path, group, f.name_in(info.format));
+            const auto& field = p.*member;
+            if constexpr (std::is_same_v<std::decay_t<decltype(field)>, Vec3Field>) {
+              for (const auto& c : field)
+                check_length(c.size(), n, path, group, f.name_in(info.format));
+            } else {
+              check_length(field.size(), n, path, group, f.name_in(info.format));
+            }
           }
         },
         f.member);
   }
 }
 
-// Collective: field f of every rank's first n particles, for this rank's run of the ID order;
-// vectors as (N, 3) rows.
+// This rank's first n values of f in the ID order: vectors as (N, 3) rows, derived columns
+// computed first.
+Column ordered(const std::vector<double>& field, std::size_t n, const IdOrder& order) {
+  return {order.apply(std::span(field).first(n)), 1};
+}
+Column ordered(const std::vector<std::uint64_t>& field, std::size_t n, const IdOrder& order) {
+  return {order.apply(std::span(field).first(n)), 1};
+}
+Column ordered(const Vec3Field& field, std::size_t n, const IdOrder& order) {
+  std::vector<double> rows(3 * order.size());
+  for (int c = 0; c < 3; ++c) {
+    const std::vector<double> component = order.apply(std::span(field[c]).first(n));
+    for (std::size_t i = 0; i < component.size(); ++i) rows[3 * i + c] = component[i];
+  }
+  return {std::move(rows), 3};
+}
+
+// Collective: field f of every rank's first n particles, for this rank's run of the ID order.
 template <class P>
-Column sorted_column(const SnapshotFieldOf<P>& f, const P& p, std::size_t n, const IdOrder& order) {
+Column sorted_column(const SnapshotFieldOf<P>& f, const P& p, std::size_t n, const IdOrder& order,
+                     const SnapshotInfo& info) {
   return std::visit(
       [&](auto member) -> Column {
-        const auto& field = p.*member;
-        if constexpr (std::is_same_v<std::decay_t<decltype(field)>, Vec3Field>) {
-          std::vector<double> rows(3 * order.size());
-          for (int c = 0; c < 3; ++c) {
-            const std::vector<double> component = order.apply(std::span(field[c]).first(n));
-            for (std::size_t i = 0; i < component.size(); ++i) rows[3 * i + c] = component[i];
-          }
-          return {std::move(rows), 3};
-        } else {
-          return {order.apply(std::span(field).first(n)), 1};
-        }
+        if constexpr (std::is_same_v<decltype(member), typename SnapshotFieldOf<P>::Derived>)
+          return ordered(member(p, n, info), n, order);
+        else return ordered(p.*member, n, order);
       },
       f.member);
 }
@@ -203,7 +216,7 @@ void write_type(std::vector<Part>& parts, const Ranks& ranks, const std::vector<
   });
   for (const SnapshotFieldOf<P>& f : fields) {
     if (!f.wanted(info)) continue;
-    const Column column = sorted_column(f, p, n, type.order);
+    const Column column = sorted_column(f, p, n, type.order, info);
     const char* name = f.name_in(info.format);
     step(parts, ranks, path + "/" + name, hook, [&](Part& part) {
       write_column(part, name, f.dims_for(info.gamma), f.description, column, part.rows[index],

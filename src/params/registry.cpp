@@ -203,7 +203,8 @@ void append_timesteps(std::vector<Spec>& t) {
   t.push_back({.name = "TimestepLimiter", .type = Type::flag, .unit = "",
                .presence = default_value("1"),
                .doc = "1: Durier & Dalla Vecchia (2012) limiter: steps within "
-                      "TimestepLimiterFactor of every neighbour's, slow neighbours woken."});
+                      "TimestepLimiterFactor of every neighbour's, slow neighbours woken; "
+                      "neighbours whose own steps are within a factor 2 share the lower bin."});
   t.push_back({.name = "TimestepLimiterFactor", .type = Type::real, .unit = "",
                .presence = default_value("4"), .min = at_least(2.0),
                .doc = "Largest ratio of a particle's step to a neighbour's (rounded down to a "

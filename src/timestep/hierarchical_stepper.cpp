@@ -19,7 +19,7 @@ namespace psph {
 HierarchicalStepper::HierarchicalStepper(const TimestepConfig& steps, const HydroConfig& hydro,
                                          const Box& box, std::size_t n,
                                          const Reductions& reductions)
-    : cfg_(steps), viscosity_(hydro.viscosity), evolved_(evolved_field(hydro.formulation)),
+    : cfg_(steps), viscosity_(hydro.viscosity), evolved_(evolved_field(hydro)),
       box_(box), reductions_(&reductions) {
   steps_.resize(n);
 }
@@ -65,6 +65,17 @@ std::vector<int> HierarchicalStepper::requested_bins(const Particles& p,
   return bins;
 }
 
+// Every particle's own step and its bin (the ghosts' from their copies; the active ones' are
+// replaced by their owners' when the limiter shares them).
+OwnSteps HierarchicalStepper::own_steps(const Particles& p) const {
+  OwnSteps own{std::vector<double>(p.size()), std::vector<int>(p.size())};
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    own.dt[j] = unchecked_timestep(p, static_cast<std::uint32_t>(j), cfg_);
+    own.bin[j] = timeline_.bin_for(own.dt[j]);
+  }
+  return own;
+}
+
 void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
                                       std::span<const std::uint32_t> active, GhostSteps ghosts,
                                       int max_bin) {
@@ -79,7 +90,8 @@ void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
   std::vector<WakeUp> wake_ups;
   ghosts.active = active_ghosts(ghosts.owned_of(p.size()));
   if (cfg_.individual && cfg_.limiter)
-    wake_ups = limiter_.apply(tree, p, steps_, active, now_, cfg_.limiter_bins, bins, ghosts);
+    wake_ups = limiter_.apply(tree, p, steps_, active, now_, cfg_.limiter_bins, bins,
+                              own_steps(p), ghosts);
   for (std::size_t k = 0; k < active.size(); ++k) {
     const std::uint32_t i = active[k];
     steps_.bin[i] = bins[k];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -12,26 +13,34 @@
 namespace psph {
 namespace {
 
-RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_view what,
-                              const EvolvedField& evolved, double old_value, double dt) {
-  return RunError(fmt::format(
-      "{}: {} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}) would become {:.6g} (from {:.6g} "
-      "with rate {:.6g} over dt = {:.6g})",
-      what, evolved.name, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i],
-      old_value + p.dthermal_dt[i] * dt, old_value, p.dthermal_dt[i], dt));
+// v^e + rate dt for the kicked power e of the evolved variable v (EvolvedField).
+double kicked_power(double value, double rate, double dt, double e) {
+  return (e == 1.0 ? value : std::pow(value, e)) + rate * dt;
 }
 
-// Adds rate[i] * dt_of(k) to field[i] for i = index(k), k < n; returns the first position k
-// whose result would be <= 0 (n if none), leaving it unchanged.
+RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_view what,
+                              const EvolvedField& evolved, double old_value, double dt) {
+  const double e = evolved.kick_exponent;
+  const std::string power = e == 1.0 ? "" : fmt::format(" (its power {:.6g}, which kicks advance)", e);
+  return RunError(fmt::format(
+      "{}: {} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}){} would become {:.6g} (from {:.6g} "
+      "with rate {:.6g} over dt = {:.6g})",
+      what, evolved.name, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], power,
+      kicked_power(old_value, p.dthermal_dt[i], dt, e), e == 1.0 ? old_value : std::pow(old_value, e),
+      p.dthermal_dt[i], dt));
+}
+
+// Advances field[i]^e by rate[i] * dt_of(k) for i = index(k), k < n (e = evolved.kick_exponent);
+// returns the first position k whose result would be <= 0 (n if none), leaving it unchanged.
 template <class Index, class StepOf>
 std::int64_t advance_thermal(std::vector<double>& field, const std::vector<double>& rate,
-                             std::int64_t n, Index index, StepOf dt_of) {
+                             double e, std::int64_t n, Index index, StepOf dt_of) {
   std::int64_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = index(k);
-    const double next = field[i] + rate[i] * dt_of(k);
-    if (next > 0.0) field[i] = next;
+    const double next = kicked_power(field[i], rate[i], dt_of(k), e);
+    if (next > 0.0) field[i] = e == 1.0 ? next : std::pow(next, 1.0 / e);
     else bad = std::min(bad, k);
   }
   return bad;
@@ -48,7 +57,7 @@ void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const d
   std::vector<double>& thermal = evolved.of(p);
   const auto at = [active](std::int64_t k) { return active[k]; };
   const auto step = [dt](std::int64_t k) { return dt[k]; };
-  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, n, at, step); bad < n)
+  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, evolved.kick_exponent, n, at, step); bad < n)
     throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt[bad]);
 }
 
@@ -66,7 +75,8 @@ void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved)
   }
   const auto identity = [](std::int64_t k) { return static_cast<std::uint32_t>(k); };
   const auto step = [dt](std::int64_t) { return dt; };
-  if (const auto bad = advance_thermal(p.thermal_pred, p.dthermal_dt, n, identity, step); bad < n)
+  if (const auto bad = advance_thermal(p.thermal_pred, p.dthermal_dt, evolved.kick_exponent, n,
+                                       identity, step); bad < n)
     throw non_positive_thermal(p, static_cast<std::uint32_t>(bad), "drift (prediction)", evolved,
                                p.thermal_pred[bad], dt);
 }

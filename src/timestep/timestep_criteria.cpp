@@ -31,17 +31,27 @@ double limit_timestep(const StepRequest& step, double max_dt, double min_dt, con
       dt, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], min_dt, why));
 }
 
-double particle_timestep(const Particles& p, std::uint32_t i, const TimestepConfig& c) {
+namespace {
+
+StepRequest step_request(const Particles& p, std::uint32_t i, const TimestepConfig& c) {
   const double h = p.h[i];
   const double courant = courant_dt(c.courant_fac, h, p.vsig_max[i]);  // vsig_max >= c_i > 0
   const double a = std::hypot(p.acc[0][i], p.acc[1][i], p.acc[2][i]);
   // Without self-gravity the softening eps of eq. 34 is h.
   const double eps = c.softening > 0.0 ? c.softening : h;
   const double dt_acc = acceleration_dt(c.accuracy, eps, a);
-  const StepRequest step = dt_acc < courant
-                               ? StepRequest{dt_acc, StepCriterion::acceleration, i}
-                               : StepRequest{courant, StepCriterion::courant, i};
-  return limit_timestep(step, c.max_dt, c.min_dt, p);
+  return dt_acc < courant ? StepRequest{dt_acc, StepCriterion::acceleration, i}
+                          : StepRequest{courant, StepCriterion::courant, i};
+}
+
+}  // namespace
+
+double particle_timestep(const Particles& p, std::uint32_t i, const TimestepConfig& c) {
+  return limit_timestep(step_request(p, i, c), c.max_dt, c.min_dt, p);
+}
+
+double unchecked_timestep(const Particles& p, std::uint32_t i, const TimestepConfig& c) {
+  return std::min(step_request(p, i, c).dt, c.max_dt);
 }
 
 }  // namespace psph

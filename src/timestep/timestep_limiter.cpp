@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 
 #include "psph/hydro/parallel_threshold.hpp"
@@ -31,79 +32,106 @@ BinRange bin_range(std::span<const int> compared) {
 }
 
 // The scatter pass of active particle i (its gathered bin g) over neighbour j: an active owned j
-// more than L above g is lowered to g + L; an inactive owned j more than L above whose step ends
-// after g's is to wake then. Ghost neighbours are their owners' business.
+// more than L above g is lowered to g + L; an inactive owned j whose step ends after g's is to
+// wake then if it is more than L above, or if i's signal velocity exceeds j's, from j's last
+// force computation, by more than the factor 2^L: a shock or a hot flow has reached j within its
+// step, which j's own step, chosen before, cannot follow (the condition SWIFT's limiter uses;
+// Durier & Dalla Vecchia 2012 wake on the step ratio only). Ghost neighbours are their owners'
+// business.
 struct Scatter {
   const ParticleSteps& steps;
   std::span<const int> slot, gathered;
+  std::span<const double> vsig;
   std::span<int> bins;
   std::span<Tick> wake;
   std::size_t owned;
   Tick ti;
   int L;
 
-  void operator()(int g, std::uint32_t j) const {
+  void operator()(std::uint32_t i, int g, std::uint32_t j) const {
     if (j >= owned) return;
     const int limit = g + L;
     const int s = slot[j];
     if (s >= 0) {
       if (gathered[j] > limit) atomic_min(bins[s], limit);
-    } else if (steps.bin[j] > limit && steps.end[j] > ti + Timeline::step(g)) {
+    } else if ((steps.bin[j] > limit || vsig[i] > std::ldexp(vsig[j], L)) &&
+               steps.end[j] > ti + Timeline::step(g)) {
       atomic_min(wake[j], ti + Timeline::step(g));
     }
   }
 };
 
+// The smallest own bin of any particle, owned or ghost (0 if none is at least one tick).
+int lowest_own_bin(std::span<const int> bins) {
+  int lowest = std::numeric_limits<int>::max();
+  for (const int b : bins)
+    if (b >= 0) lowest = std::min(lowest, b);
+  return lowest == std::numeric_limits<int>::max() ? 0 : lowest;
+}
+
+// The smallest signal velocity of any particle, owned or ghost.
+double lowest_signal_velocity(std::span<const double> vsig) {
+  return vsig.empty() ? 0.0 : *std::min_element(vsig.begin(), vsig.end());
+}
+
 }  // namespace
 
-// Lowers bins[k] to at most L above the bin of every neighbour of active[k], recording the
-// neighbours for the scatter pass. A particle whose bin is within L of every bin present (so
-// that neither pass can change anything through it) skips its neighbour search: in a flow with a
-// narrow range of bins (a shock tube) that is every particle.
+// Lowers bins[k] to at most L above the bin of every neighbour of active[k] and to the own bin
+// of every neighbour whose own step is within a factor 2 of its own (OwnSteps), recording the
+// neighbours for the scatter pass. A particle whose bin is within L of every bin present, no
+// larger than every own bin present, and whose signal velocity is within 2^L of every one
+// present (so that neither pass can change anything through it) skips its neighbour search: in
+// a flow with a narrow range of bins and signal velocities (a shock tube) that is most particles.
 void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<const int> compared,
+                             std::span<const double> vsig, const OwnSteps& own,
                              std::span<const std::uint32_t> active, int L, std::span<int> bins) {
   const std::vector<int> requested(bins.begin(), bins.end());
   const BinRange range = bin_range(compared);
+  const int lowest_own = lowest_own_bin(own.bin);
   highest_ = range.highest;
+  wakes_by_vsig_ = std::ldexp(lowest_signal_velocity(vsig), L);
   std::vector<std::uint32_t> searched;
   for (std::size_t k = 0; k < active.size(); ++k) {
     neighbours_[k].clear();
-    if (requested[k] - L > range.lowest || requested[k] + L < range.highest)
+    if (requested[k] - L > range.lowest || requested[k] + L < range.highest ||
+        requested[k] > lowest_own || vsig[active[k]] > wakes_by_vsig_)
       searched.push_back(active[k]);
   }
   for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
     const auto k = static_cast<std::size_t>(slot_[i]);
     std::vector<std::uint32_t>& list = neighbours_[k];
-    int lowest = std::numeric_limits<int>::max() - L;
+    int lowest = std::numeric_limits<int>::max() - L, shared = requested[k];
     for (std::size_t m = 0; m < n.size(); ++m) {
       const std::uint32_t j = n.index[m];
       if (j == i) continue;
       list.push_back(j);
       lowest = std::min(lowest, compared[j]);
+      if (own.dt[i] < 2.0 * own.dt[j] && own.bin[j] >= 0) shared = std::min(shared, own.bin[j]);
     }
-    bins[k] = std::min(requested[k], lowest + L);
+    bins[k] = std::min(shared, lowest + L);
   });
 }
-
 // The active ghosts' part of the scatter pass, over their owned neighbours. A ghost whose
-// gathered bin is within L of every bin present changes nothing and is skipped.
+// gathered bin is within L of every bin present and whose signal velocity is within 2^L of
+// every one present changes nothing and is skipped.
 void TimestepLimiter::scatter_from_ghosts(const Octree& tree, const Particles& p,
                                           const ParticleSteps& steps, const GhostSteps& ghosts,
-                                          std::span<const int> gathered, Tick ti, int L,
+                                          std::span<const int> gathered,
+                                          std::span<const double> vsig, Tick ti, int L,
                                           std::span<int> bins, std::span<Tick> wake) const {
-  const Scatter scatter{steps, slot_, gathered, bins, wake, ghosts.owned_of(p.size()), ti, L};
+  const Scatter scatter{steps, slot_, gathered, vsig, bins, wake, ghosts.owned_of(p.size()), ti, L};
   std::vector<std::uint32_t> searched;
   for (const std::uint32_t i : ghosts.active)
-    if (gathered[i] + L < highest_) searched.push_back(i);
+    if (gathered[i] + L < highest_ || vsig[i] > wakes_by_vsig_) searched.push_back(i);
   for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
-    for (std::size_t m = 0; m < n.size(); ++m) scatter(gathered[i], n.index[m]);
+    for (std::size_t m = 0; m < n.size(); ++m) scatter(i, gathered[i], n.index[m]);
   });
 }
-
 std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& p,
                                            const ParticleSteps& steps,
                                            std::span<const std::uint32_t> active, Tick ti, int L,
-                                           std::span<int> bins, const GhostSteps& ghosts) {
+                                           std::span<int> bins, OwnSteps own,
+                                           const GhostSteps& ghosts) {
   const std::size_t owned = ghosts.owned_of(p.size());
   slot_.assign(p.size(), -1);
   for (std::size_t k = 0; k < active.size(); ++k) slot_[active[k]] = static_cast<int>(k);
@@ -111,18 +139,22 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
   std::vector<int> compared(steps.bin.begin(), steps.bin.end());
   for (std::size_t k = 0; k < active.size(); ++k) compared[active[k]] = bins[k];
   ghosts.share_values(compared);
+  std::vector<double> vsig(p.vsig_max.begin(), p.vsig_max.end());
+  ghosts.share_values(vsig);
+  ghosts.share_values(own.dt);
+  ghosts.share_values(own.bin);
   neighbours_.resize(active.size());
-  gather(tree, p, compared, active, L, bins);
+  gather(tree, p, compared, vsig, own, active, L, bins);
   std::vector<int> gathered = std::move(compared);
   for (std::size_t k = 0; k < active.size(); ++k) gathered[active[k]] = bins[k];
   ghosts.share_values(gathered);
   std::vector<Tick> wake(owned, std::numeric_limits<Tick>::max());
-  const Scatter scatter{steps, slot_, gathered, bins, wake, owned, ti, L};
+  const Scatter scatter{steps, slot_, gathered, vsig, bins, wake, owned, ti, L};
   const auto n = static_cast<std::int64_t>(active.size());
 #pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
   for (std::int64_t k = 0; k < n; ++k)
-    for (const std::uint32_t j : neighbours_[k]) scatter(gathered[active[k]], j);
-  scatter_from_ghosts(tree, p, steps, ghosts, gathered, ti, L, bins, wake);
+    for (const std::uint32_t j : neighbours_[k]) scatter(active[k], gathered[active[k]], j);
+  scatter_from_ghosts(tree, p, steps, ghosts, gathered, vsig, ti, L, bins, wake);
   std::vector<WakeUp> wake_ups;
   for (std::size_t j = 0; j < wake.size(); ++j)
     if (wake[j] < steps.end[j]) wake_ups.push_back({static_cast<std::uint32_t>(j), wake[j]});

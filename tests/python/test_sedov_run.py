@@ -210,10 +210,11 @@ def test_kernel_injection_makes_the_schemes_agree(sedov_run):
                          ids=["tophat", "kernel", "ci"])
 @pytest.mark.parametrize("formulation", SCHEMES)
 def test_energy_with_adaptive_steps_and_limiter(sedov_run, formulation, injection):
-    # Measured dE/E: top hat 3.2e-4, 3.6e-4, -6.8e-5; kernel injection 9.7e-4, -9.0e-4, -1.6e-4
-    # (density-entropy, pressure-energy, pressure-entropy): the kernel shares raise the
-    # adaptive-step error of the first two 2.5-3x, to within 3% of the target for density-entropy;
-    # ci configuration 6.3e-4, -9.0e-5, -6.6e-5.
+    # Measured dE/E (density-entropy, pressure-energy, pressure-entropy): top hat 3.1e-4,
+    # -4.0e-4, 3.3e-4; kernel injection 4.3e-4, -6.6e-4, 7.9e-4; ci configuration 3.9e-4,
+    # -1.8e-4, 5.3e-4. Pressure-energy with kernel injection is the global step's own truncation
+    # (-8.8e-4 at this CourantFac); the rest of the adaptive-step error is that of neighbours in
+    # different bins, which sharing the lower bin within a factor 2 of step halves (docs/sedov.md).
     run = sedov_run(formulation, **injection)
     assert len(run.table["time"]) > 40
     assert abs(run.energy) <= 1e-3, f"dE/E = {run.energy:.3e}"

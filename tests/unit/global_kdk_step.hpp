@@ -33,7 +33,7 @@ inline StepRequest courant_timestep(const Particles& p, std::span<const std::uin
 template <class ComputeForces>
 void kdk_step(Particles& p, const Box& box, const HydroConfig& cfg,
               std::span<const std::uint32_t> all, double dt, ComputeForces&& compute_forces) {
-  const EvolvedField evolved = evolved_field(cfg.formulation);
+  const EvolvedField evolved = evolved_field(cfg);
   const std::vector<double> half(all.size(), 0.5 * dt);
   kick(p, all, half, evolved);
   evolve_alpha(p, all, half, cfg.viscosity);

@@ -152,7 +152,7 @@ inline void start_state(Particles& p, const HydroConfig& cfg) {
   if (cfg.eos == EquationOfState::isothermal)
     std::fill(p.entropy.begin(), p.entropy.end(), cfg.gas().isothermal_c2);
   initialize_alpha(p, cfg.viscosity);
-  synchronize_predicted(p, all_indices(p), evolved_field(cfg.formulation));
+  synchronize_predicted(p, all_indices(p), evolved_field(cfg));
 }
 
 }  // namespace psph::test

@@ -69,7 +69,7 @@ TEST_P(HydroThermalState, EntropyFromEnergyReproducesTheIcEnergy) {
   const int updates = initialize_thermal_state(g.p, g.cfg, [&] { g.update_density(); });
   const double e = conserved_totals(g.p, g.cfg).thermal;
   double worst = 0.0;
-  const bool entropy = evolved_field(g.cfg.formulation).variable == ThermalVariable::entropy;
+  const bool entropy = evolved_field(g.cfg).variable == ThermalVariable::entropy;
   for (std::size_t i = 0; i < g.p.size(); ++i) {
     const double u = entropy ? brute_force_u(g, i) : g.p.thermal_pred[i];
     worst = std::max(worst, std::abs(u / u_ic[i] - 1.0));

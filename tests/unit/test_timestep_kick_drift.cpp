@@ -1,5 +1,6 @@
-// The integrator pieces on their own: periodic wrapping in drift, and the RunErrors of the
-// timestep limit and of a kick that would make the thermal variable non-positive.
+// The integrator pieces on their own: periodic wrapping in drift, the RunErrors of the timestep
+// limit and of a kick that would make the thermal variable non-positive, and the kicked power of
+// the pressure-entropy A.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,6 +54,35 @@ TEST(TimestepKickDrift, KickNeverMakesTheThermalVariableNonPositive) {
     FAIL() << "expected a RunError";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("particle ID 2 "), std::string::npos) << e.what();
+  }
+}
+
+// Pressure-entropy kicks s = A^(1/gamma), in which its thermal energy x y^(gamma-1) / (gamma-1)
+// is linear at fixed y (formulation.hpp): a heating rate deposits rate * tau in s even when s
+// grows a hundredfold in one kick, two half kicks make one whole one, and the drift predicts
+// the same value. All to roundoff (a few ulps of pow).
+TEST(TimestepKickDrift, PressureEntropyKicksTheWeightLinearly) {
+  HydroConfig cfg;
+  cfg.formulation = SphFormulation::pressure_entropy;
+  const EvolvedField evolved = evolved_field(cfg);
+  const double e = 1.0 / cfg.gas().gamma;
+  ASSERT_DOUBLE_EQ(evolved.kick_exponent, e);
+  Particles p = make_gas(2);
+  p.entropy = {1e-6, 2.0};
+  const double tau = 0.1;
+  p.dthermal_dt = {100.0 * std::pow(1e-6, e) / tau, 0.5};  // s of ID 1 grows 101-fold
+  p.thermal_pred = p.entropy;
+  Particles halves = p;
+  kick(p, all_indices(p), equal_steps(2, tau), evolved);
+  for (int k = 0; k < 2; ++k)
+    kick(halves, all_indices(halves), equal_steps(2, tau / 2), evolved);
+  drift(halves, tau, Box{{1.0, 1.0, 1.0}, false}, evolved);  // thermal_pred from the old values
+  const double s0[2] = {std::pow(1e-6, e), std::pow(2.0, e)};
+  for (int i = 0; i < 2; ++i) {
+    const double s = s0[i] + p.dthermal_dt[i] * tau;
+    EXPECT_NEAR(std::pow(p.entropy[i], e), s, 1e-14 * s) << i;
+    EXPECT_NEAR(halves.entropy[i], p.entropy[i], 1e-14 * p.entropy[i]) << i;
+    EXPECT_NEAR(halves.thermal_pred[i], p.entropy[i], 1e-14 * p.entropy[i]) << i;
   }
 }
 

@@ -125,7 +125,9 @@ TEST(TimestepLimiter, WakesMidStepNeighboursToTheEndOfTheFastStep) {
   std::vector<int> bins{40};
   TimestepLimiter limiter;
   const std::vector<std::uint32_t> active{fast};
-  const std::vector<WakeUp> wake_ups = limiter.apply(tree, p, steps, active, now, 2, bins);
+  OwnSteps own{std::vector<double>(p.size(), 1.0), std::vector<int>(p.size(), Timeline::max_bin)};
+  own.dt[fast] = std::ldexp(1.0, -10), own.bin[fast] = 40;
+  const std::vector<WakeUp> wake_ups = limiter.apply(tree, p, steps, active, now, 2, bins, own);
   EXPECT_EQ(bins[0], 40);  // its neighbours' bins (50) do not limit it
   std::vector<Tick> end(p.size(), Timeline::ticks);
   for (const WakeUp& w : wake_ups) end[w.particle] = w.end;
@@ -139,6 +141,53 @@ TEST(TimestepLimiter, WakesMidStepNeighboursToTheEndOfTheFastStep) {
     EXPECT_EQ(end[j], neighbour ? now + Timeline::step(40) : Timeline::ticks) << "particle " << j;
   }
   EXPECT_EQ(wake_ups.size(), neighbours);
+}
+
+// Neighbours within a factor 2 of each other's own step share the lower bin: on a lattice at a
+// synchronisation point, particle a (own step 1.5, bin 41) next to b (own step 1, bin 40) takes
+// b's bin 40; c, next to a particle of own step 0.7 (bin 39) but with 1.5 >= 2 x 0.7, keeps
+// its 41; a particle with no faster neighbour keeps its own bin.
+TEST(TimestepLimiter, NeighboursWithinAFactorTwoOfStepShareTheLowerBin) {
+  std::mt19937_64 rng(5);
+  Particles p = stretched_lattice(8, 0.0, 0.1, rng);
+  for (double& h : p.h) h = 0.25;
+  const Box box{{1.0, 1.0, 1.0}, true};
+  Octree tree;
+  tree.build(p.pos, p.h, p.mass, box);
+  const auto neighbours = [&](std::uint32_t i, std::uint32_t j) {
+    double r2 = 0.0;
+    for (int a = 0; a < 3; ++a) r2 += std::pow(box.wrap(p.pos[a][j] - p.pos[a][i], a), 2);
+    return r2 < 0.25 * 0.25;
+  };
+  // a and b are neighbours; c is far from both and has the faster neighbour f.
+  const std::uint32_t a = 0, b = 1;
+  std::uint32_t c = 0, f = 0;
+  for (std::uint32_t k = 0; k < p.size() && c == 0; ++k)
+    if (!neighbours(a, k) && !neighbours(b, k)) c = k;
+  for (std::uint32_t k = 0; k < p.size() && f == 0; ++k)
+    if (k != c && neighbours(c, k) && !neighbours(a, k) && !neighbours(b, k)) f = k;
+  ASSERT_TRUE(neighbours(a, b));
+  ASSERT_GT(c, 0u);
+  ASSERT_GT(f, 0u);
+  ParticleSteps steps;
+  steps.resize(p.size());
+  std::fill(steps.bin.begin(), steps.bin.end(), 41);
+  std::fill(steps.end.begin(), steps.end.end(), Timeline::step(41));
+  OwnSteps own{std::vector<double>(p.size(), 1.5), std::vector<int>(p.size(), 41)};
+  own.dt[b] = 1.0, own.bin[b] = 40;
+  own.dt[f] = 0.7, own.bin[f] = 39;
+  std::vector<std::uint32_t> active(p.size());
+  for (std::uint32_t k = 0; k < p.size(); ++k) active[k] = k;
+  std::vector<int> bins(own.bin);
+  TimestepLimiter limiter;
+  const std::vector<WakeUp> wake_ups = limiter.apply(tree, p, steps, active, 0, 2, bins, own);
+  EXPECT_TRUE(wake_ups.empty());
+  EXPECT_EQ(bins[a], 40);
+  EXPECT_EQ(bins[b], 40);
+  EXPECT_EQ(bins[c], 41);
+  EXPECT_EQ(bins[f], 39);
+  for (std::uint32_t k = 0; k < p.size(); ++k)
+    EXPECT_EQ(bins[k], neighbours(k, b) && k != f ? 40 : own.bin[k]) << "particle " << k;
 }
 
 // One particle with constant acceleration and entropy rate: a step [0, 1] cut at t = 1/4 to end
@@ -156,7 +205,7 @@ TEST(TimestepLimiter, WakeUpGivesTheStateOfTheShorterStep) {
   steps.begin[0] = 0, steps.end[0] = Timeline::ticks, steps.bin[0] = Timeline::max_bin;
   HydroConfig cfg = inviscid(blast_config());
   const std::vector<std::uint32_t> one{0};
-  half_kicks(p, one, half_steps(steps, t, one), evolved_field(cfg.formulation), cfg.viscosity);
+  half_kicks(p, one, half_steps(steps, t, one), evolved_field(cfg), cfg.viscosity);
   const Box box{{10.0, 10.0, 10.0}, true};
   drift(p, 0.25, box, DensityVolume::evolved_field);
   const WakeUp w{0, Timeline::ticks / 2};

@@ -45,7 +45,9 @@ namespace psph {
 // version is refused.
 // 2: ghosts and domain state; 3: driving, /Tree; 4: EnergyOut, the heat_removed field;
 // 5: /Collisionless; 6: acc_pm, potential_pm (fields of both), PMStepBegin, PMStepEnd
-inline constexpr int restart_format_version = 6;
+// 7: dthermal_dt of pressure-entropy is the rate of A^(1/gamma) (EvolvedField::kick_exponent),
+// the y_rate field
+inline constexpr int restart_format_version = 7;
 
 struct RestartHeader {
   int format_version = restart_format_version;

@@ -28,6 +28,7 @@ struct Particles {
   std::vector<double> weight;    // x_i, thermodynamic-volume weight of the formulation
   std::vector<double> y;         // y_i = sum_j x_j W_ij(h_i)
   std::vector<double> ytilde;    // ytilde_i = sum_j xtilde_j W_ij(h_i)
+  std::vector<double> y_rate;    // sum_j (dx_j/dt) W_ij(h_i): y_i's rate at fixed positions
   std::vector<double> gradh;     // a_i, the grad-h correction factor (docs/equations.md)
   std::vector<double> pressure;  // P_i consistent with the evolved variable
   std::vector<double> sound_speed;
@@ -37,7 +38,8 @@ struct Particles {
 
   // --- rates (force loop) ---
   Vec3Field acc;
-  std::vector<double> dthermal_dt;  // dA/dt or du/dt, whichever the formulation evolves
+  std::vector<double> dthermal_dt;  // rate of the kicked thermal variable: du/dt, dA/dt, or
+                                    // d(A^(1/gamma))/dt for pressure-entropy (EvolvedField)
   std::vector<double> vsig_max;     // largest signal velocity with any neighbour
   Vec3Field drive_acc;              // the turbulence driving's share of acc (zero without it)
   std::vector<double> heat_removed;  // du/dt of the dissipative heating an isothermal gas
@@ -63,7 +65,7 @@ struct Particles {
     for (auto* v : {&pos, &vel, &acc, &vel_pred, &drive_acc, &acc_pm})
       for (auto& c : *v) f(c);
     for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
-                    &ytilde, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
+                    &ytilde, &y_rate, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
                     &dthermal_dt, &vsig_max, &thermal_pred, &heat_removed, &potential,
                     &grav_acc_old, &potential_pm})
       f(*s);
@@ -75,14 +77,14 @@ struct Particles {
   }
   // The name of each array for_each_field() visits, in its order; vector fields per component.
   // A new field needs its name here too (restart files; test_restart_file checks the list).
-  static constexpr std::array<const char*, 41> field_names{
+  static constexpr std::array<const char*, 42> field_names{
       "id",
       "pos.x", "pos.y", "pos.z", "vel.x", "vel.y", "vel.z",
       "acc.x", "acc.y", "acc.z", "vel_pred.x", "vel_pred.y", "vel_pred.z",
       "drive_acc.x", "drive_acc.y", "drive_acc.z", "acc_pm.x", "acc_pm.y", "acc_pm.z",
       "mass", "entropy", "internal_energy", "h", "density", "num_ngb", "weight", "y", "ytilde",
-      "gradh", "pressure", "sound_speed", "div_v", "curl_v", "alpha", "dthermal_dt", "vsig_max",
-      "thermal_pred", "heat_removed", "potential", "grav_acc_old", "potential_pm"};
+      "y_rate", "gradh", "pressure", "sound_speed", "div_v", "curl_v", "alpha", "dthermal_dt",
+      "vsig_max", "thermal_pred", "heat_removed", "potential", "grav_acc_old", "potential_pm"};
 
   void resize(std::size_t n) {
     for_each_field([n](auto& field) { field.resize(n); });

@@ -40,6 +40,7 @@ struct ShockSums {
 // Kernel sums of one particle at its final h; y, ytilde, rho carry the factor h^-3.
 struct DensitySums {
   double y = 0.0, ytilde = 0.0, rho = 0.0;
+  double y_rate = 0.0;     // sum_j m_j dthermal_dt_j W_ij (times weight_rate_factor: dy/dt)
   double dy = 0.0;         // sum_j x_j (3 w + q w'), so that h dy/dh = -h^-3 dy
   double dytilde_q = 0.0;  // sum_j xtilde_j q w', so that 3 ytilde + h dytilde/dh = -h^-3 dytilde_q
   double div = 0.0;        // rho_i div v_i
@@ -154,13 +155,14 @@ DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCand
   const double *const r = c.r.data(), *const xtilde = c.xtilde.data();
   const double *const dx = c.list.dx.data(), *const dy = c.list.dy.data(),
                *const dz = c.list.dz.data();
-  const double *const weight = p.weight.data(), *const mass = p.mass.data();
+  const double *const weight = p.weight.data(), *const mass = p.mass.data(),
+               *const rate = p.dthermal_dt.data();
   const double *const v0 = p.vel_pred[0].data(), *const v1 = p.vel_pred[1].data(),
                *const v2 = p.vel_pred[2].data();
   double* const g_out = g.data();
-  double y = 0.0, yt = 0.0, rho = 0.0, dyh = 0.0, dyt = 0.0, div = 0.0, c0 = 0.0, c1 = 0.0,
-         c2 = 0.0;
-#pragma omp simd reduction(+ : y, yt, rho, dyh, dyt, div, c0, c1, c2)
+  double y = 0.0, yt = 0.0, rho = 0.0, yr = 0.0, dyh = 0.0, dyt = 0.0, div = 0.0, c0 = 0.0,
+         c1 = 0.0, c2 = 0.0;
+#pragma omp simd reduction(+ : y, yt, rho, yr, dyh, dyt, div, c0, c1, c2)
   for (std::size_t m = 0; m < n; ++m) {
     const double q = r[m] * h_inv;
     const bool inside = q < 1.0;
@@ -170,6 +172,7 @@ DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCand
     const std::uint32_t j = index[m];
     const double x_j = weight[j], m_j = mass[j], xt_j = xtilde[m];
     y += x_j * w, yt += xt_j * w, rho += m_j * w;
+    if constexpr (Form::volume::weight_changes) yr += m_j * rate[j] * w;
     dyh += x_j * (3.0 * w + qk * dw), dyt += xt_j * qk * dw;
     const bool apart = r[m] > 0.0;
     const double gm = m_j * dw / (apart ? r[m] : 1.0);
@@ -182,12 +185,12 @@ DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCand
     c2 += gj * (uy * dx[m] - ux * dy[m]);
   }
   DensitySums s;
-  s.y = y, s.ytilde = yt, s.rho = rho, s.dy = dyh, s.dytilde_q = dyt;
+  s.y = y, s.ytilde = yt, s.rho = rho, s.y_rate = yr, s.dy = dyh, s.dytilde_q = dyt;
   s.div = div, s.curl = {c0, c1, c2};
   if constexpr (Shock) add_shock_terms(p, i, c, h_inv, std::span<const double>(g.data(), n),
                                        s.shock);
   const double h_inv3 = h_inv * h_inv * h_inv;
-  s.y *= h_inv3, s.ytilde *= h_inv3, s.rho *= h_inv3;
+  s.y *= h_inv3, s.ytilde *= h_inv3, s.rho *= h_inv3, s.y_rate *= h_inv3;
   finish_velocity_terms<Shock>(h_inv3 * h_inv, s);
   return s;
 }
@@ -212,6 +215,7 @@ void store_density(Particles& p, std::uint32_t i, const DensitySums& s,
   p.h[i] = search.h;
   p.num_ngb[i] = search.n;
   p.y[i] = s.y, p.ytilde[i] = s.ytilde, p.density[i] = s.rho;
+  p.y_rate[i] = Form::volume::weight_rate_factor(cfg.gas().gamma) * s.y_rate;
   // a_i = [(h/3 ytilde) dy/dh] / [1 + (h/3 ytilde) dytilde/dh] (docs/equations.md), in sum form.
   p.gradh[i] = cfg.grad_h_terms && s.dytilde_q != 0.0 ? s.dy / s.dytilde_q : 0.0;
   Form::set_pressure(p, i, cfg.gas());

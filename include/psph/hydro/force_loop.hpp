@@ -1,7 +1,8 @@
 #pragma once
 // The force loop, one template for every formulation and kernel: for each active particle, the
 // pair terms of pair_terms.hpp over every neighbour j with r_ij < max(h_i, h_j). Writes acc,
-// dthermal_dt (du/dt or dA/dt; 0 for isothermal gas), heat_removed and vsig_max. Needs the
+// dthermal_dt (the rate of the kicked variable: du/dt, dA/dt, or d(A^(1/gamma))/dt for
+// pressure-entropy; 0 for isothermal gas), heat_removed and vsig_max. Needs the
 // density-loop fields of all neighbours.
 // With ArtCondScheme price08 also the artificial conduction, a template parameter of the pair
 // loop (the choice is made once per force loop, never per pair).
@@ -200,12 +201,11 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
   if constexpr (Form::evolves == ThermalVariable::energy) {
     p.dthermal_dt[i] = (s.du_adiabatic + s.du_dissipative) * m_inv;  // docs/equations.md eq. (3)
   } else {
-    // m_i du_i = (dE_th/dA_i) dA_i: viscous and conductive heating into A, conserving energy
-    // (formulation.hpp).
+    // m_i du_i = (dE_th/dk_i) dk_i: viscous and conductive heating into the kicked variable k
+    // (A, or A^(1/gamma) for pressure-entropy), conserving energy (formulation.hpp).
     const HeatingState k{.m = p.mass[i], .x = p.weight[i], .y = p.y[i],
-                         .A = Form::entropy_of(p, i, gas),
                          .a = p.gradh[i], .neighbour_sum = s.heat_sum, .gamma = gas.gamma};
-    p.dthermal_dt[i] = s.du_dissipative / Form::energy_per_entropy(k);
+    p.dthermal_dt[i] = s.du_dissipative / Form::energy_per_kicked_unit(k);
   }
 }
 

@@ -20,21 +20,27 @@
 namespace psph {
 
 // The evolved thermal variable as the integrator sees it: the field of Particles that the kicks
-// advance and synchronize_predicted() copies into thermal_pred, and its name for messages.
+// advance and synchronize_predicted() copies into thermal_pred, its name for messages, and the
+// power of it that a kick advances linearly: a kick over tau sets v^e <- v^e + dthermal_dt tau,
+// so Particles::dthermal_dt is the rate of v^e (e = 1: of v itself). Pressure-entropy kicks
+// A^(1/gamma) = x / m, in which its thermal energy is linear to the order of the neighbours'
+// y^(gamma-1) (docs/equations.md, "The kicked variable").
 struct EvolvedField {
   ThermalVariable variable;
   std::vector<double> Particles::*values;
   std::string_view name;
+  double kick_exponent = 1.0;
 
   std::vector<double>& of(Particles& p) const { return p.*values; }
   const std::vector<double>& of(const Particles& p) const { return p.*values; }
 };
 
-// What the conversion of a heating rate into dA/dt needs to know of particle k: the thermal
-// energy E_th = sum_i P_i dV_i / (gamma - 1) changes by (dE_th/dA_k) dA_k when A_k changes at
-// fixed positions, and m_k du_k = (dE_th/dA_k) dA_k conserves energy exactly.
+// What the conversion of a heating rate into the rate of the kicked variable k (A, or A^(1/gamma)
+// for pressure-entropy) needs to know of particle k: the thermal energy
+// E_th = sum_i P_i dV_i / (gamma - 1) changes by (dE_th/dk_k) dk_k when k_k changes at fixed
+// positions, and m_k du_k = (dE_th/dk_k) dk_k conserves energy exactly.
 struct HeatingState {
-  double m, x, y, A;     // mass, volume weight, kernel sum, (predicted) entropy
+  double m, x, y;        // mass, volume weight, kernel sum
   double a;              // grad-h factor
   double neighbour_sum;  // sum_i g_i W_ik(h_i) (EntropyVolume; includes i = k)
   double gamma;
@@ -106,12 +112,16 @@ struct FormulationThermodynamics {
 // x_i = m_i, evolves A: y_i = rho_i (Hopkins 2012 eq. 14).
 struct DensityVolume : FormulationThermodynamics<ThermalVariable::entropy> {
   static constexpr bool heating_needs_neighbour_sum = false;
+  static constexpr bool kicks_weight = false;  // kicks A: E_th is linear in it
   static double weight(double m, double /*A*/, double /*gamma*/) { return m; }
+  // dx/dt = c m dthermal_dt with this c; weight_changes: whether c can be nonzero (x = m).
+  static constexpr bool weight_changes = false;
+  static constexpr double weight_rate_factor(double /*gamma*/) { return 0.0; }
   // E_th = sum A m rho^(gamma-1) / (gamma-1) with rho independent of A: dE/dA_k =
   // m_k rho_bar_k^(gamma-1) / (gamma-1), i.e. dA/dt = (gamma-1) du/dt / rho_bar^(gamma-1)
   // (docs/equations.md, consistency rules), exact here.
   template <class HWeight>
-  static double energy_per_entropy(const HeatingState& k) {
+  static double energy_per_kicked_unit(const HeatingState& k) {
     return k.m * std::pow(rho_bar(k.m, k.x, k.y), k.gamma - 1.0) / (k.gamma - 1.0);
   }
 };
@@ -119,13 +129,23 @@ struct DensityVolume : FormulationThermodynamics<ThermalVariable::entropy> {
 // x_i = (gamma-1) m_i u_i, evolves u: y_i = P_i (Hopkins 2012 eq. 15).
 struct EnergyVolume : FormulationThermodynamics<ThermalVariable::energy> {
   static constexpr bool heating_needs_neighbour_sum = false;
+  static constexpr bool kicks_weight = false;  // kicks u
   static double weight(double m, double u, double gamma) { return (gamma - 1.0) * m * u; }
+  static constexpr bool weight_changes = true;
+  static constexpr double weight_rate_factor(double gamma) { return gamma - 1.0; }
 };
 
 // x_i = m_i A_i^(1/gamma), evolves A: y_i = P_i^(1/gamma) (Hopkins 2012 eq. 19).
 struct EntropyVolume : FormulationThermodynamics<ThermalVariable::entropy> {
   static constexpr bool heating_needs_neighbour_sum = true;
+  // Kicks s = A^(1/gamma) = x / m: m u = x y^(gamma-1) / (gamma-1) is linear in it at fixed y,
+  // where it is proportional to A^(1/gamma) and a kick linear in A would heat a particle whose A
+  // grows manyfold in one step by a fraction of the energy its rate carries (docs/equations.md).
+  static constexpr bool kicks_weight = true;
   static double weight(double m, double A, double gamma) { return m * std::pow(A, 1.0 / gamma); }
+  // x = m s with the kicked s = A^(1/gamma), whose rate dthermal_dt is.
+  static constexpr bool weight_changes = true;
+  static constexpr double weight_rate_factor(double /*gamma*/) { return 1.0; }
   // Weight g_i = x_i y_i^(gamma-2) (1 - s a_i) of particle i in neighbour_sum (s = 1 if
   // xtilde = x, i.e. HWeight::tracks_x, else 0), from dE_th/dx_k below.
   template <class HWeight>
@@ -136,15 +156,16 @@ struct EntropyVolume : FormulationThermodynamics<ThermalVariable::entropy> {
   // m_i u_i = x_i y_i^(gamma-1) / (gamma-1) and y_i = sum_j x_j W_ij(h_i) depend on x_k (and,
   // for xtilde = x, so does h_i through eq. 3: dy_i/dx_k = (1 - a_i) W_ik + a_i y_i delta_ik/x_i):
   //   dE_th/dx_k = y_k^(gamma-1) (1/(gamma-1) + s a_k) + sum_i g_i W_ik(h_i),
-  //   dE_th/dA_k = dE_th/dx_k * x_k / (gamma A_k).
-  // For a smooth field sum_i g_i W_ik ~ y_k^(gamma-1) (1 - s a_k), and this is the
-  // (gamma-1) du/dt / rho_bar^(gamma-1), rho_bar = y / A^(1/gamma), of docs/equations.md; the
-  // neighbour sum makes the viscous heating conserve energy exactly rather than to O(noise).
+  //   dE_th/ds_k = m_k dE_th/dx_k for the kicked s_k = x_k / m_k = A_k^(1/gamma).
+  // For a smooth field sum_i g_i W_ik ~ y_k^(gamma-1) (1 - s a_k), and dE_th/dA_k =
+  // dE_th/dx_k x_k / (gamma A_k) is the (gamma-1) du/dt / rho_bar^(gamma-1), rho_bar =
+  // y / A^(1/gamma), of docs/equations.md; the neighbour sum makes the viscous heating conserve
+  // energy exactly rather than to O(noise).
   template <class HWeight>
-  static double energy_per_entropy(const HeatingState& k) {
+  static double energy_per_kicked_unit(const HeatingState& k) {
     const double s_a = HWeight::tracks_x ? k.a : 0.0;
     const double self = std::pow(k.y, k.gamma - 1.0) * (1.0 / (k.gamma - 1.0) + s_a);
-    return (self + k.neighbour_sum) * k.x / (k.gamma * k.A);
+    return (self + k.neighbour_sum) * k.m;
   }
 };
 
@@ -178,9 +199,9 @@ struct Formulation : Volume {
       return Volume::template heating_weight<HWeight>(x, y, a, gamma);
     else return 0.0;
   }
-  // dE_th/dA_k of an entropy formulation (m_k du_k = (dE_th/dA_k) dA_k).
-  static double energy_per_entropy(const HeatingState& k) {
-    return Volume::template energy_per_entropy<HWeight>(k);
+  // dE_th/dk_k of an entropy formulation for its kicked variable k (m_k du_k = (dE_th/dk_k) dk_k).
+  static double energy_per_kicked_unit(const HeatingState& k) {
+    return Volume::template energy_per_kicked_unit<HWeight>(k);
   }
 };
 
@@ -195,9 +216,16 @@ decltype(auto) dispatch_volume(SphFormulation f, F&& fn) {
   throw std::invalid_argument("unknown SphFormulation");
 }
 
-// The field the formulation f evolves.
-inline EvolvedField evolved_field(SphFormulation f) {
-  return dispatch_volume(f, [](auto v) { return decltype(v)::type::evolved_field; });
+// The field the formulation of cfg evolves, with the power of it that its kicks advance
+// (1 / gamma for pressure-entropy, else 1).
+inline EvolvedField evolved_field(const HydroConfig& cfg) {
+  const double gamma = cfg.gas().gamma;
+  return dispatch_volume(cfg.formulation, [gamma](auto v) {
+    using Volume = typename decltype(v)::type;
+    EvolvedField e = Volume::evolved_field;
+    if constexpr (Volume::kicks_weight) e.kick_exponent = 1.0 / gamma;
+    return e;
+  });
 }
 
 }  // namespace psph

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <variant>
@@ -20,11 +21,13 @@ struct SnapshotFieldOf {
   using Ids = std::vector<std::uint64_t> P::*;
   using Scalars = std::vector<double> P::*;
   using Vectors = Vec3Field P::*;  // written as (N, 3)
+  // A column computed from the first n particles (a quantity P holds in another form).
+  using Derived = std::vector<double> (*)(const P&, std::size_t n, const SnapshotInfo&);
   enum class When { always, acceleration, entropy_rate, energy_rate, gravity, long_range };
 
   const char* gadget_name;
   const char* swift_name;
-  std::variant<Ids, Scalars, Vectors> member;
+  std::variant<Ids, Scalars, Vectors, Derived> member;
   UnitDims dims;       // in M, L, t ...
   double gamma_power;  // ... times (M L^-3)^(gamma_power * gamma): -1 for A = P / rho^gamma
   const char* description;

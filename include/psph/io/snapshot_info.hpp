@@ -26,6 +26,7 @@ struct SnapshotInfo {
   // (RateOfChangeOfEntropy dA/dt or RateOfChangeOfInternalEnergy du/dt, from `evolved`) and
   // the gravitational Potential.
   ThermalVariable evolved = ThermalVariable::entropy;
+  double kick_exponent = 1.0;  // EvolvedField: Particles::dthermal_dt is the rate of A^this
   bool write_acceleration = false;
   bool write_thermal_rate = false;
   bool write_potential = false;  // PartType0 Potential (self-gravity)

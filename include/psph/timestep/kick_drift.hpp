@@ -17,14 +17,14 @@
 
 namespace psph {
 
-// v += acc dt[k] and thermal += dthermal_dt dt[k] for each active[k] (hierarchical timesteps:
-// a step per particle). Throws RunError (naming the particle) if the thermal variable would
+// v += acc dt[k] and thermal^e += dthermal_dt dt[k] (e = evolved.kick_exponent, usually 1) for
+// each active[k] (hierarchical timesteps: a step per particle). Throws RunError (naming the particle) if the thermal variable would
 // become <= 0: energy is never changed silently.
 void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
           const EvolvedField& evolved);
 
 // Every particle: pos += vel dt (wrapped into a periodic box), vel_pred += acc dt,
-// thermal_pred += dthermal_dt dt, and h scaled by exp(div_v dt / 3) (h ~ rho^(-1/3)): the
+// thermal_pred^e += dthermal_dt dt, and h scaled by exp(div_v dt / 3) (h ~ rho^(-1/3)): the
 // prediction for inactive particles and the first guess of the h solve. Throws RunError if a
 // predicted thermal variable becomes <= 0.
 void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved);

@@ -39,5 +39,8 @@ double limit_timestep(const StepRequest& step, double max_dt, double min_dt, con
 // gravity, the kernel support radius h_i in its place. |a_i| is the whole acceleration (hydro,
 // gravity, driving). Throws RunError naming the particle if dt_i < MinSizeTimestep.
 double particle_timestep(const Particles& p, std::uint32_t i, const TimestepConfig& c);
+// The same step, min(criteria, MaxSizeTimestep), without the MinSizeTimestep check: for a
+// neighbour's step (the limiter's OwnSteps), which its own activity checks.
+double unchecked_timestep(const Particles& p, std::uint32_t i, const TimestepConfig& c);
 
 }  // namespace psph
