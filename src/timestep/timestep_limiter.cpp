@@ -78,7 +78,8 @@ double lowest_signal_velocity(std::span<const double> vsig) {
 
 // Lowers bins[k] to at most L above the bin of every neighbour of active[k] and to the own bin
 // of every neighbour whose own step is within a factor 2 of its own (OwnSteps), recording the
-// neighbours for the scatter pass. A particle whose bin is within L of every bin present, no
+// neighbours for the scatter pass where it can act (a bin more than L above, or a signal velocity
+// more than 2^L times, some present). A particle whose bin is within L of every bin present, no
 // larger than every own bin present, and whose signal velocity is within 2^L of every one
 // present (so that neither pass can change anything through it) skips its neighbour search: in
 // a flow with a narrow range of bins and signal velocities (a shock tube) that is most particles.
@@ -99,16 +100,17 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
   }
   for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
     const auto k = static_cast<std::size_t>(slot_[i]);
-    std::vector<std::uint32_t>& list = neighbours_[k];
     int lowest = std::numeric_limits<int>::max() - L, shared = requested[k];
     for (std::size_t m = 0; m < n.size(); ++m) {
       const std::uint32_t j = n.index[m];
       if (j == i) continue;
-      list.push_back(j);
       lowest = std::min(lowest, compared[j]);
       if (own.dt[i] < 2.0 * own.dt[j] && own.bin[j] >= 0) shared = std::min(shared, own.bin[j]);
     }
     bins[k] = std::min(shared, lowest + L);
+    if (bins[k] + L >= highest_ && vsig[i] <= wakes_by_vsig_) return;  // its scatter does nothing
+    for (std::size_t m = 0; m < n.size(); ++m)
+      if (n.index[m] != i) neighbours_[k].push_back(n.index[m]);
   });
 }
 // The active ghosts' part of the scatter pass, over their owned neighbours. A ghost whose
