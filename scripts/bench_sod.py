@@ -1,5 +1,5 @@
 """The Sod benchmark of `scripts/bench hydro`: a full psph run of the paper-size Sod tube
-(ics/make_sod.py --size paper: 62,208 particles, cubic spline, 48 neighbours, CourantFac 0.05,
+(ics/make_sod.py --size paper: 62,208 particles, cubic spline, 48 neighbours, CourantFac 0.1,
 params/sod.param) to t = 0.2, reporting particle updates per CPU-second.
 
 CPU time is the user + system time of the psph process and all its threads (getrusage of the

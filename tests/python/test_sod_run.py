@@ -1,6 +1,6 @@
 """Sod shock tube end to end (Hopkins 2012 §4.1; issue 3): psph on the 62,208-particle tube
 (ics/make_sod.py --size paper --num-ngb 48 --kernel-consistent-u, params/sod.param: BCC lattices,
-cubic spline, 48 neighbours, CourantFac 0.05), compared with the exact Riemann solution at t = 0.2.
+cubic spline, 48 neighbours, CourantFac 0.1), compared with the exact Riemann solution at t = 0.2.
 About a minute per run on two cores; four runs.
 
 Thresholds are the issue's, at the issue's resolution: per-particle L1 errors of (rho, v_x, P)
@@ -19,7 +19,8 @@ was 0.002 of L1(P) (docs/sod.md, error budget). Each run prints its L1 by region
 (psph_tools.sod.l1_breakdown).
 
 Known shortfall (strict xfail, so a fix shows up as a failure to remove the mark): L1(v_x) of
-both schemes, 0.0166 and 0.0177 (0.0167 and 0.0179 while Cullen-Dehnen also put the Balsara factor
+both schemes, 0.0165 and 0.0176 (0.0166 and 0.0177 at CourantFac 0.05, twice the steps; 0.0167 and
+0.0179 at 0.05 while Cullen-Dehnen also put the Balsara factor
 on each pair; params/sod.param). Per region the v_x error is the rarefaction fan (~0.008: the fan evolves as if it
 had started 0.005 late, head ahead and interior slow by ~0.1 h) and the shock (~0.0055, nearly all
 the bias any smeared shock has: u* times the mass it spreads ahead of the exact front), and
@@ -94,8 +95,8 @@ def test_l1_pressure(sod_results, formulation):
     assert sod_results[formulation].l1_p <= L1_LIMITS["P"]
 
 
-@pytest.mark.parametrize("formulation", [shortfall("pressure-entropy", "L1(v_x) = 0.0166"),
-                                         shortfall("density-entropy", "L1(v_x) = 0.0177")])
+@pytest.mark.parametrize("formulation", [shortfall("pressure-entropy", "L1(v_x) = 0.0165"),
+                                         shortfall("density-entropy", "L1(v_x) = 0.0176")])
 def test_l1_velocity(sod_results, formulation):
     assert sod_results[formulation].l1_vx <= L1_LIMITS["v_x"]
 
