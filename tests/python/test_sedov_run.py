@@ -225,15 +225,15 @@ def test_energy_with_adaptive_steps_and_limiter(sedov_run, formulation, injectio
 # 0.0046875 (each half the one before; dt = 2 C h / v_sig):
 #   density-entropy   2.1e-4 (64),  4.8e-5 (128), 1.1e-5 (256), 2.8e-6 (512),   6.9e-7 (1024)
 #   pressure-energy  -4.2e-4 (95), -1.3e-4 (191), -3.5e-5 (381), -9.4e-6 (760), -2.4e-6 (1519)
-#   pressure-entropy  1.6e-5 (92),  2.1e-6 (185),  1.5e-7 (368), -1.2e-7 (734), -4.3e-8 (1469)
-# Density-entropy and pressure-energy fall 3.3-4.4x per halving: second order. Pressure-entropy
-# is smaller but not monotonic (a negative error made in the first 2 Myr and a later positive
-# one cancel in part; -9.0e-6 at CourantFac 0.0125, -2.3e-6 at 0.00625). Steps are powers of two of
-# the output interval, so only a factor 2 in CourantFac halves every step; in between, the early
+#   pressure-entropy  2.7e-4 (92),  6.2e-5 (185),  1.5e-5 (368),  3.7e-6 (734),   8.9e-7 (1469)
+# All three fall 3.3-4.4x per halving: second order (pressure-entropy 4.1-4.3x since it kicks
+# A^(1/gamma), docs/sedov.md; before, its A-linear kicks lost energy early and the truncation
+# made it up later, a non-monotonic series of small values). Steps are powers of two of the
+# output interval, so only a factor 2 in CourantFac halves every step; in between, the early
 # steps, where the pressure formulations make most of their error, can stay the same
 # (pressure-energy at 0.00625: -6.8e-6). Density-entropy and pressure-energy run at the first
-# CourantFac of the series that is 3.5x below 1e-5 (0.009375, 0.0046875); pressure-entropy, not
-# monotonic between the halvings, at density-entropy's 0.009375 (1.2e-7 there, 2.3e-6 at 0.00625).
+# CourantFac of the series that is 3.5x below 1e-5 (0.009375, 0.0046875); pressure-entropy at
+# density-entropy's 0.009375, 2.7x below (its next halving would double the test's cost).
 # ~2800 steps of 32^3 particles in all, every particle active: ~4-5 min on one core.
 GLOBAL_COURANT = {"density-entropy": 0.009375, "pressure-energy": 0.0046875,
                   "pressure-entropy": 0.009375}
