@@ -32,6 +32,7 @@ RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_v
 
 // Advances field[i]^e by rate[i] * dt_of(k) for i = index(k), k < n (e = evolved.kick_exponent);
 // returns the first position k whose result would be <= 0 (n if none), leaving it unchanged.
+// A zero rate leaves the field as it is (a cold medium at rest: no power taken and undone).
 template <class Index, class StepOf>
 std::int64_t advance_thermal(std::vector<double>& field, const std::vector<double>& rate,
                              double e, std::int64_t n, Index index, StepOf dt_of) {
@@ -39,6 +40,7 @@ std::int64_t advance_thermal(std::vector<double>& field, const std::vector<doubl
 #pragma omp parallel for schedule(static) reduction(min : bad) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = index(k);
+    if (rate[i] == 0.0) continue;
     const double next = kicked_power(field[i], rate[i], dt_of(k), e);
     if (next > 0.0) field[i] = e == 1.0 ? next : std::pow(next, 1.0 / e);
     else bad = std::min(bad, k);
