@@ -19,4 +19,12 @@ void check_restart_compatible(const params::ParamSet& params, const RestartSet& 
         inside_interval ? "the end of the output interval" : "the time", set.dir.string()));
 }
 
+void check_restart_fields(const RestartSet& set, OptionalFields needed) {
+  if (set.header.fields != needed)
+    throw InputError(fmt::format(
+        "{}: OptionalFields: the restart set holds the fields of [{}], but the parameters need "
+        "those of [{}]",
+        set.dir.string(), to_text(set.header.fields), to_text(needed)));
+}
+
 }  // namespace psph

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <type_traits>
@@ -39,6 +40,7 @@ void write_header(const h5::Location& root, const RestartHeader& h) {
   h5::write_attribute(at, "TotalMass", h.total_mass);
   h5::write_string_attribute(at, "PhysicsKeys", h.physics_keys);
   h5::write_string_attribute(at, "PhysicsKeysChecksum", h.physics_checksum);
+  h5::write_string_attribute(at, "OptionalFields", to_text(h.fields));
 }
 
 void write_run(const h5::Location& root, const RestartRun& r) {
@@ -67,13 +69,6 @@ void write_run(const h5::Location& root, const RestartRun& r) {
   write_int64(at, "DrivingStateBytes", static_cast<std::int64_t>(r.driving.size()));
 }
 
-template <class P>
-void check_field_count(std::size_t visited) {
-  if (visited != P::field_names.size())
-    throw std::logic_error(fmt::format("field_names lists {} names for {} fields",
-                                       P::field_names.size(), visited));
-}
-
 template <class T>
 std::vector<std::uint64_t> as_unsigned(const std::vector<T>& values, std::size_t begin,
                                        std::size_t end) {
@@ -81,16 +76,17 @@ std::vector<std::uint64_t> as_unsigned(const std::vector<T>& values, std::size_t
           values.begin() + static_cast<std::ptrdiff_t>(end)};
 }
 
-// Rows [begin, end) of every field of p (Particles or Collisionless) as datasets of group_name:
-// float64, or uint64 for the integer fields.
+// Rows [begin, end) of every field p (Particles or Collisionless) holds as datasets of
+// group_name: float64, or uint64 for the integer fields.
 template <class P>
 void write_particles(const h5::Location& root, const char* group_name, const P& p,
                      std::size_t begin, std::size_t end) {
   const h5::Group group = h5::create_group(root, group_name);
   const h5::Location at{group.get(), root.file, root.child(group_name)};
+  const std::vector<const char*> names = held_field_names(p);
   std::size_t k = 0;
   p.for_each_field([&](const auto& field) {
-    const std::string name = P::field_names.at(k++);
+    const std::string name = names[k++];
     using T = typename std::decay_t<decltype(field)>::value_type;
     if constexpr (std::is_same_v<T, double>)
       h5::write_dataset(at, name, std::span(field).subspan(begin, end - begin), 1);
@@ -98,7 +94,6 @@ void write_particles(const h5::Location& root, const char* group_name, const P& 
       h5::write_dataset(at, name, std::span<const std::uint64_t>(as_unsigned(field, begin, end)),
                         1);
   });
-  check_field_count<P>(k);
 }
 
 void write_steps(const h5::Location& root, const char* group_name, const ParticleSteps& s,
@@ -215,6 +210,11 @@ RestartHeader read_header(const h5::Location& root) {
   h.physics_checksum = read_string(at, "PhysicsKeysChecksum");
   if (keys_checksum(h.physics_keys) != h.physics_checksum)
     fail(at.file, at.attribute("PhysicsKeysChecksum"), "does not match PhysicsKeys (corrupt)");
+  const std::string fields = read_string(at, "OptionalFields");
+  const std::optional<OptionalFields> known = optional_fields_from_text(fields);
+  if (!known)
+    fail(at.file, at.attribute("OptionalFields"), "'" + fields + "' names an unknown field set");
+  h.fields = *known;
   return h;
 }
 
@@ -298,26 +298,29 @@ void read_steps(const h5::Location& root, const char* group_name, ParticleSteps&
   }
 }
 
-// Rows [offset, offset + n) of every field of p from the datasets of group_name.
+// Rows [offset, offset + n) of every field p holds from the datasets of group_name.
 template <class P>
 void read_particles(const h5::Location& root, const char* group_name, P& p, std::size_t offset,
                     std::size_t n) {
   const h5::Group group = h5::open_group(root, group_name);
   const h5::Location at{group.get(), root.file, root.child(group_name)};
+  const std::vector<const char*> names = held_field_names(p);
   std::size_t k = 0;
   p.for_each_field([&](auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    const std::vector<T> values = read_column<T>(at, P::field_names.at(k++), n);
+    const std::vector<T> values = read_column<T>(at, names[k++], n);
     std::copy(values.begin(), values.end(), field.begin() + static_cast<std::ptrdiff_t>(offset));
   });
-  check_field_count<P>(k);
 }
 
-// The collisionless particles and their steps, appended to c and steps; their types must be 1-5.
-void read_collisionless(const h5::Location& root, Collisionless& c, ParticleSteps& steps) {
+// The collisionless particles and their steps, appended to c (made to hold `fields`) and steps;
+// their types must be 1-5.
+void read_collisionless(const h5::Location& root, OptionalFields fields, Collisionless& c,
+                        ParticleSteps& steps) {
   const h5::Group group = h5::open_group(root, "Collisionless");
   const h5::Location at{group.get(), root.file, root.child("Collisionless")};
   const std::size_t n = h5::rows_of(at, "id"), offset = c.size();
+  hold_optional_fields(c, fields);
   c.resize(offset + n);
   steps.resize(offset + n);
   read_particles(root, "Collisionless", c, offset, n);
@@ -432,6 +435,7 @@ void RestartFileReader::read_into(Particles& p, ParticleSteps& steps, std::size_
   const std::size_t n = header_.particles_in_file;
   if (offset + n > p.size() || offset + n > steps.size())
     throw std::logic_error("RestartFileReader::read_into: the arrays are too short");
+  hold_optional_fields(p, header_.fields);
   const h5::Location root{handle_.get(), file_, "/"};
   read_particles(root, "Particles", p, offset, n);
   read_steps(root, "Steps", steps, offset, n);
@@ -448,6 +452,7 @@ DomainState RestartFileReader::read_local(Particles& p, ParticleSteps& steps) co
     fail(file_, at.child("id"), fmt::format("{} rows, but /Domain GhostsInFile is {}",
                                             h5::rows_of(at, "id"), domain.halo.ghosts));
   const std::size_t all = n + domain.halo.ghosts;
+  hold_optional_fields(p, header_.fields);
   p.resize(all);
   steps.resize(all);
   read_particles(root, "Particles", p, 0, n);
@@ -459,7 +464,7 @@ DomainState RestartFileReader::read_local(Particles& p, ParticleSteps& steps) co
 
 void RestartFileReader::append_collisionless(Collisionless& c, ParticleSteps& steps) const {
   const h5::QuietErrors quiet;
-  read_collisionless(h5::Location{handle_.get(), file_, "/"}, c, steps);
+  read_collisionless(h5::Location{handle_.get(), file_, "/"}, header_.fields, c, steps);
 }
 
 Vec3Field RestartFileReader::read_tree_build(std::size_t rows) const {

@@ -110,6 +110,7 @@ RestartHeader Simulation::restart_header() const {
   h.particles_in_file = domain_.owned();
   h.physics_keys = setup_.physics_keys;
   h.physics_checksum = keys_checksum(h.physics_keys);
+  h.fields = p_.optional;
   return h;
 }
 

@@ -45,6 +45,7 @@ void check_same_set(const RestartSet& set, const RestartFileReader& file, int ra
                         : b.total_particles != a.total_particles  ? "TotalParticles"
                         : b.total_mass != a.total_mass            ? "TotalMass"
                         : b.physics_checksum != a.physics_checksum ? "PhysicsKeysChecksum"
+                        : b.fields != a.fields                    ? "OptionalFields"
                         : file.run().step != set.run.step         ? "Step"
                         : file.run().time != set.run.time         ? "Time"
                                                                   : nullptr;

@@ -138,6 +138,7 @@ RestartSet read_restart(const params::ParamSet& params, const Domain& domain, Ru
   domain.collectively([&] {
     check_particle_types(params, counts);
     setup = make_run_setup(params, set.run.box);
+    check_restart_fields(set, setup.fields);
   });
   if (set.domain) {
     const double mass = particle_totals(set.particles, set.domain->owned, domain).mass;

@@ -124,6 +124,10 @@ RunSetup make_run_setup(const params::ParamSet& params, const Box& box) {
   s.timestep = timestep_config_from_params(params, max_dt, params.real("MinSizeTimestep"));
   s.output_accelerations = params.flag("OutputAccelerations");
   s.power_spectrum_grid = power_spectrum_grid(params, box);
+  s.fields = {.driving = s.driving.on(),
+              .isothermal = s.hydro.eos == EquationOfState::isothermal,
+              .gravity = s.gravity.on,
+              .long_range = s.gravity.on && box.periodic};  // TreePM (gravity_config.hpp)
   return s;
 }
 

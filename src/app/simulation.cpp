@@ -68,6 +68,8 @@ Simulation::Simulation(const RunSetup& setup, Particles particles, std::size_t t
       c_stepper_(setup.timestep, setup.gravity.softening, setup.box, c_.size()),
       hydro_(make_hydro_solver(setup.hydro)),
       total_particles_(total) {
+  hold_optional_fields(p_, setup.fields);
+  hold_optional_fields(c_, setup.fields);
   if (setup.driving.on()) driving_.emplace(setup.driving, setup.box, setup.time_begin);
   if (setup.gravity.on) gravity_.emplace(setup.gravity, setup.box, domain.ranks());
   if (setup.gravity.on && setup.box.periodic) pm_.emplace(long_range_config(setup), domain);

@@ -1,5 +1,6 @@
 #include "psph/core/collisionless.hpp"
 
+#include <stdexcept>
 #include <type_traits>
 
 #include "psph/core/reorder.hpp"
@@ -7,6 +8,8 @@
 namespace psph {
 
 void Collisionless::append(const Collisionless& other) {
+  if (other.optional.long_range != optional.long_range)
+    throw std::logic_error("Collisionless::append: the sets hold different fields");
   std::array<const void*, field_names.size()> sources{};
   std::size_t k = 0;
   other.for_each_field([&](const auto& field) { sources[k++] = &field; });
@@ -20,6 +23,7 @@ void Collisionless::append(const Collisionless& other) {
 
 Collisionless Collisionless::select(std::span<const std::size_t> rows) const {
   Collisionless out;
+  out.optional = optional;
   out.resize(rows.size());
   std::array<void*, field_names.size()> targets{};
   std::size_t k = 0;

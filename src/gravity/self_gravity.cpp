@@ -41,11 +41,15 @@ void SelfGravity::add_accelerations(Particles& p, std::size_t owned,
       mesh_ ? short_range_gravity(tree, config_.options, side, force_split(config_.tree_pm, side),
                                   s.old_acc, rows, remote)
             : tree_gravity(tree, config_.options, s.old_acc, rows, remote);
-  // The whole field: the walk's and the mesh's (zero in an open box), as tree_pm_gravity sums them.
-  const auto record = [&r](auto& q, std::uint32_t i, std::size_t k) {
-    q.potential[i] = r.potential[k] + q.potential_pm[i];
-    q.grav_acc_old[i] = std::hypot(r.acc[0][k] + q.acc_pm[0][i], r.acc[1][k] + q.acc_pm[1][i],
-                                   r.acc[2][k] + q.acc_pm[2][i]);
+  // The whole field: the walk's and the mesh's (zero in an open box, where the particles hold
+  // no acc_pm, potential_pm), as tree_pm_gravity sums them.
+  const bool pm = mesh_ != nullptr;
+  const auto record = [&r, pm](auto& q, std::uint32_t i, std::size_t k) {
+    const auto mesh = [pm, i](const std::vector<double>& field) { return pm ? field[i] : 0.0; };
+    q.potential[i] = r.potential[k] + mesh(q.potential_pm);
+    q.grav_acc_old[i] = std::hypot(r.acc[0][k] + mesh(q.acc_pm[0]),
+                                   r.acc[1][k] + mesh(q.acc_pm[1]),
+                                   r.acc[2][k] + mesh(q.acc_pm[2]));
   };
   for (std::size_t k = 0; k < active.size(); ++k) {  // the gas: added to the hydro acceleration
     for (int a = 0; a < 3; ++a) p.acc[a][active[k]] += r.acc[a][k];

@@ -21,6 +21,7 @@ namespace {
 Collisionless random_collisionless(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   Collisionless c;
+  hold_optional_fields(c, OptionalFields::all());
   c.resize(n);
   c.for_each_field([&](auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
@@ -72,6 +73,7 @@ class CollisionlessRestart : public RestartTest {
 
 TEST(CollisionlessFieldNames, NameEveryVisitedFieldOnce) {
   Collisionless c;
+  hold_optional_fields(c, OptionalFields::all());
   std::size_t visited = 0;
   c.for_each_field([&](auto&) { ++visited; });
   EXPECT_EQ(visited, Collisionless::field_names.size());

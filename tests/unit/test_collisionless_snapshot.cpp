@@ -22,6 +22,7 @@ Collisionless mixed_types(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(-1e3, 1e3);
   Collisionless c;
+  hold_optional_fields(c, OptionalFields::all());
   c.resize(n);
   c.for_each_field([&](auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;

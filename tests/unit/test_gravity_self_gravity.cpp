@@ -30,6 +30,7 @@ Particles ball(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Particles p;
+  hold_optional_fields(p, {.gravity = true});
   p.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::array<double, 3> x{};
@@ -139,6 +140,7 @@ TEST(SelfGravity, AddsTheFieldOfTheActiveParticlesOnly) {
 // once: sum m phi / 2).
 TEST(SelfGravity, PotentialEnergyOfAPair) {
   Particles p;
+  hold_optional_fields(p, {.gravity = true});
   p.resize(2);
   p.pos[0] = {0.25, 1.25};
   p.pos[1] = {0.5, 0.5};

@@ -13,6 +13,7 @@ using namespace psph::gravity;
 
 TEST(GravitySources, GasThenCollisionlessWithTheirTypesSoftening) {
   Particles gas;
+  hold_optional_fields(gas, {.gravity = true});
   gas.resize(2);
   gas.mass = {1.0, 2.0};
   gas.pos[0] = {0.1, 0.2};

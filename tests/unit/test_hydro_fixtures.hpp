@@ -149,6 +149,7 @@ inline void evaluate(HydroSolver& solver, Particles& p, Octree& tree, const Box&
 // Prepares a particle set whose entropy/internal_energy fields hold the state to evolve
 // (isothermal gas: A = c_s^2 whatever they hold).
 inline void start_state(Particles& p, const HydroConfig& cfg) {
+  hold_optional_fields(p, {.isothermal = cfg.eos == EquationOfState::isothermal});  // as a run
   if (cfg.eos == EquationOfState::isothermal)
     std::fill(p.entropy.begin(), p.entropy.end(), cfg.gas().isothermal_c2);
   initialize_alpha(p, cfg.viscosity);

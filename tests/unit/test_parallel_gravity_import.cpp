@@ -55,6 +55,8 @@ using psph::test::world_rank;
 using psph::test::world_size;
 
 constexpr double eps = 0.01;
+// The fields of a gravity run in either box (acc_pm only used, and nonzero, in a periodic one).
+constexpr OptionalFields both_boxes{.gravity = true, .long_range = true};
 
 // A Plummer sphere (scale 1, mass 1) of n equal masses, cut at 10 scale radii: radii by the
 // inverse of M(<r) = r^3 / (1 + r^2)^(3/2), isotropic directions.
@@ -62,6 +64,7 @@ Particles plummer(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Particles p;
+  hold_optional_fields(p, both_boxes);
   p.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     double r = 0.0;
@@ -80,6 +83,7 @@ Particles plummer(std::size_t n, unsigned seed) {
 
 Particles from_sources(const test::Sources& s) {
   Particles p;
+  hold_optional_fields(p, both_boxes);
   p.resize(s.mass.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (int a = 0; a < 3; ++a) p.pos[a][i] = s.pos[a][i];
@@ -117,6 +121,7 @@ Particles owned_part(const Particles& all, const std::vector<int>& owner,
   for (std::uint32_t i = 0; i < all.size(); ++i)
     if (owner[i] == world_rank()) mine.push_back(i);
   Particles p;
+  hold_optional_fields(p, both_boxes);
   p.resize(mine.size());
   for (std::size_t k = 0; k < mine.size(); ++k) {
     for (int a = 0; a < 3; ++a) p.pos[a][k] = all.pos[a][mine[k]];

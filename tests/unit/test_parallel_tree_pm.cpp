@@ -242,6 +242,7 @@ TEST(TreePm, MatchesEwaldSummationAtTheDefaults) {
 TEST(SelfGravityPeriodic, AddsTheTreePmFieldToTheActiveParticlesOnly) {
   const Sources s = random_cube(2000, 0.002, 14);
   Particles p;
+  hold_optional_fields(p, {.gravity = true, .long_range = true});
   p.resize(s.mass.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (int a = 0; a < 3; ++a) p.pos[a][i] = s.pos[a][i];

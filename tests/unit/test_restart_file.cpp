@@ -57,6 +57,7 @@ class RestartFile : public RestartTest {
 
 TEST(ParticleFieldNames, NameEveryVisitedFieldOnce) {
   Particles p;
+  hold_optional_fields(p, OptionalFields::all());
   p.resize(1);
   std::vector<const void*> visited, visited_const;
   p.for_each_field([&](auto& field) { visited.push_back(&field); });
@@ -65,6 +66,67 @@ TEST(ParticleFieldNames, NameEveryVisitedFieldOnce) {
   EXPECT_EQ(visited, visited_const);
   const std::set<std::string> unique(Particles::field_names.begin(), Particles::field_names.end());
   EXPECT_EQ(unique.size(), Particles::field_names.size());
+}
+
+// A set without the optional physics (no driving, adiabatic, no gravity) holds none of their
+// fields, visits only the others and gives the memory back when they are dropped.
+TEST(ParticleFieldNames, AHydroSetHoldsNoOptionalField) {
+  Particles p;
+  p.resize(5);
+  std::size_t visited = 0;
+  p.for_each_field([&](auto&) { ++visited; });
+  EXPECT_EQ(visited, Particles::field_names.size() - 10);  // drive_acc, acc_pm: 3 each; 4 more
+  EXPECT_EQ(held_field_names(p).size(), visited);
+  EXPECT_TRUE(p.drive_acc[0].empty() && p.heat_removed.empty() && p.potential.empty());
+  hold_optional_fields(p, {.gravity = true, .long_range = true});
+  EXPECT_EQ(p.potential, std::vector<double>(5, 0.0));
+  EXPECT_EQ(p.acc_pm[2].size(), 5u);
+  EXPECT_TRUE(p.drive_acc[0].empty() && p.heat_removed.empty());
+  hold_optional_fields(p, {});
+  EXPECT_EQ(p.potential.capacity() + p.acc_pm[2].capacity() + p.grav_acc_old.capacity(), 0u);
+}
+
+TEST(OptionalFieldsText, EverySetRoundTripsAndUnknownWordsAreRefused) {
+  for (int bits = 0; bits < 16; ++bits) {
+    const OptionalFields f{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0};
+    EXPECT_EQ(optional_fields_from_text(to_text(f)), f) << to_text(f);
+  }
+  EXPECT_EQ(to_text({}), "");
+  EXPECT_EQ(to_text({.isothermal = true, .gravity = true}), "isothermal gravity");
+  EXPECT_FALSE(optional_fields_from_text("gravity magnetism"));
+}
+
+// A hydro run's set: no dataset of an optional field, and it reads back as such.
+TEST_F(RestartFile, WithoutOptionalFieldsNoneIsSaved) {
+  p_ = random_state(n, 1, {});
+  header_ = sample_header(p_, 1, 0, last - first);
+  write();
+  for (const char* absent : {"drive_acc.x", "acc_pm.z", "heat_removed", "potential",
+                             "grav_acc_old", "potential_pm"})
+    EXPECT_FALSE(has_link(file_, ("/Particles/" + std::string(absent)).c_str())) << absent;
+  EXPECT_TRUE(has_link(file_, "/Particles/vel_pred.z"));
+  Particles p;
+  hold_optional_fields(p, OptionalFields::all());  // made to hold the file's fields
+  p.resize(last - first);
+  ParticleSteps s;
+  s.resize(last - first);
+  RestartFileReader(file_).read_into(p, s, 0);
+  EXPECT_TRUE(p.potential.empty());
+  expect_same_state(p, slice(p_, first, last - first));
+}
+
+TEST_F(RestartFile, UnknownOptionalFields) {
+  write();
+  set_string_attribute(file_, "Header", "OptionalFields", "gravity magnetism");
+  expect_error("/Header attribute OptionalFields: 'gravity magnetism' names an unknown field set");
+}
+
+TEST_F(RestartFile, MissingOptionalField) {
+  write();
+  const hid_t f = H5Fopen(file_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Ldelete(f, "/Particles/potential_pm", H5P_DEFAULT);
+  H5Fclose(f);
+  expect_error("/Particles/potential_pm");
 }
 
 TEST_F(RestartFile, RoundTripIsBitwise) {

@@ -36,11 +36,14 @@ class RestartTest : public ::testing::Test {
   fs::path dir_;
 };
 
-// Every field random bits (NaN payloads, infinities, subnormals, -0 included) except mass,
-// which is a positive number so that totals are meaningful; IDs unique.
-inline Particles random_state(std::size_t n, std::uint64_t seed) {
+// Every field (of those `fields` adds, all by default) random bits (NaN payloads, infinities,
+// subnormals, -0 included) except mass, which is a positive number so that totals are
+// meaningful; IDs unique.
+inline Particles random_state(std::size_t n, std::uint64_t seed,
+                              OptionalFields fields = OptionalFields::all()) {
   std::mt19937_64 rng(seed);
   Particles p;
+  hold_optional_fields(p, fields);
   p.resize(n);
   p.for_each_field([&](auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
@@ -78,6 +81,7 @@ inline RestartHeader sample_header(const Particles& all, int num_ranks, int rank
   h.particles_in_file = in_file;
   h.physics_keys = "SphFormulation pressure-entropy\nGammaAdiabatic 1.6666666666666667\n";
   h.physics_checksum = keys_checksum(h.physics_keys);
+  h.fields = all.optional;
   return h;
 }
 
@@ -116,12 +120,14 @@ inline std::vector<std::string> field_bytes(const Particles& p) {
   return out;
 }
 
-// Every field of got holds the same bits as that of want.
+// got holds the fields of want, each with the same bits.
 inline void expect_same_state(const Particles& got, const Particles& want) {
+  EXPECT_EQ(to_text(got.optional), to_text(want.optional));
   const auto a = field_bytes(got), b = field_bytes(want);
   ASSERT_EQ(a.size(), b.size());
+  const std::vector<const char*> names = held_field_names(want);
   for (std::size_t k = 0; k < a.size(); ++k)
-    EXPECT_TRUE(a[k] == b[k]) << Particles::field_names[k] << " differs";
+    EXPECT_TRUE(a[k] == b[k]) << names[k] << " differs";
 }
 
 // The message of the InputError f() throws ("" if it does not throw one).
@@ -135,8 +141,8 @@ std::string input_error_of(F&& f) {
   return "";
 }
 
-// Raw HDF5 edits of a written file: replace an attribute of a group by a 32-bit integer, or a
-// dataset by a shorter one.
+// Raw HDF5 edits of a written file: replace an attribute of a group by a 32-bit integer or a
+// string, or a dataset by a shorter one; whether a link exists.
 inline void set_int_attribute(const fs::path& file, const char* group, const char* name, int v) {
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   const hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
@@ -145,6 +151,26 @@ inline void set_int_attribute(const fs::path& file, const char* group, const cha
   const hid_t a = H5Acreate2(g, name, H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT);
   H5Awrite(a, H5T_NATIVE_INT, &v);
   H5Aclose(a), H5Sclose(space), H5Gclose(g), H5Fclose(f);
+}
+
+inline void set_string_attribute(const fs::path& file, const char* group, const char* name,
+                                 const std::string& v) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
+  H5Adelete(g, name);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, v.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(g, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, v.c_str());
+  H5Aclose(a), H5Sclose(space), H5Tclose(type), H5Gclose(g), H5Fclose(f);
+}
+
+inline bool has_link(const fs::path& file, const char* path) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const bool found = H5Lexists(f, path, H5P_DEFAULT) > 0;
+  H5Fclose(f);
+  return found;
 }
 
 inline void replace_with_short_dataset(const fs::path& file, const char* path, hsize_t rows) {

@@ -168,4 +168,19 @@ TEST_F(RestartSetTest, TimeMaxMayNotEndBeforeTheSetsInterval) {
             std::string::npos) << msg;
 }
 
+// The set's particles hold the optional fields its header names, and a run needing others is
+// refused (a gravity run's set cannot continue without gravity, nor the other way round).
+TEST_F(RestartSetTest, ASetOfOtherOptionalFieldsIsRefused) {
+  write_set(1);
+  const RestartSet set = read_restart_set(dir_ / "restart");
+  EXPECT_EQ(set.particles.optional, OptionalFields::all());
+  EXPECT_EQ(set.particles.potential.size(), set.particles.size());
+  EXPECT_NO_THROW(check_restart_fields(set, OptionalFields::all()));
+  const std::string msg =
+      input_error_of([&] { check_restart_fields(set, {.gravity = true, .long_range = true}); });
+  EXPECT_EQ(msg, (dir_ / "restart").string() +
+                     ": OptionalFields: the restart set holds the fields of [driving isothermal "
+                     "gravity long_range], but the parameters need those of [gravity long_range]");
+}
+
 }  // namespace

@@ -39,6 +39,7 @@ inline Particles random_particles(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   Particles p;
+  hold_optional_fields(p, OptionalFields::all());
   p.resize(n);
   p.for_each_field([&](auto& field) {
     for (auto& x : field) x = static_cast<std::decay_t<decltype(x)>>(uniform(rng) * 1e6);

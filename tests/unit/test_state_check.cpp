@@ -27,6 +27,7 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // Every double field 1 + i/10 (finite, positive), IDs 100 + i so that IDs differ from indices.
 Particles sound_state() {
   Particles p;
+  hold_optional_fields(p, OptionalFields::all());
   p.resize(n);
   std::iota(p.id.begin(), p.id.end(), std::uint64_t{100});
   p.for_each_field([](auto& field) {

@@ -32,6 +32,8 @@ struct Set {
 
 Set particles(double acc_pm, double v0) {
   Set s;
+  hold_optional_fields(s.p, {.gravity = true, .long_range = true});
+  hold_optional_fields(s.c, {.gravity = true, .long_range = true});
   s.p.resize(1);
   s.c.resize(2);
   s.p.mass = {1.0};

@@ -218,6 +218,7 @@ TEST(TurbulenceDriving, FieldIsFrozenBetweenUpdatesAndRestoresBitwise) {
 // removes over the kick's (recovered) length.
 TEST(DrivingWork, IsTheDrivingShareOfTheKineticEnergyChangeOfAKick) {
   Particles p;
+  hold_optional_fields(p, {.driving = true, .isothermal = true});
   p.resize(50);
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

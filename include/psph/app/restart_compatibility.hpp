@@ -11,4 +11,11 @@ namespace psph {
 // otherwise move later or earlier, and TimeBetSnapshot change from the next interval on.
 void check_restart_compatible(const params::ParamSet& params, const RestartSet& set);
 
+// Throws psph::InputError naming the set when its particles hold other optional fields than
+// `needed`, those of the continuing run's physics (RunSetup::fields): a restart continues the
+// physics it saved, and a field it lacks, such as the gravity's |a_old| that steers the
+// opening criterion, cannot be made up. Unreachable through a parameter file whose physics keys
+// pass check_restart_compatible; it guards the set's own consistency.
+void check_restart_fields(const RestartSet& set, OptionalFields needed);
+
 }  // namespace psph

@@ -1,13 +1,15 @@
 #pragma once
 // One file of a restart set (restart_set.hpp): what one rank saves of a run, in HDF5.
 //   /Header     FormatVersion, CodeVersion, NumRanks, Rank, TotalParticles, ParticlesInFile,
-//               TotalMass, PhysicsKeys, PhysicsKeysChecksum (attributes)
+//               TotalMass, PhysicsKeys, PhysicsKeysChecksum, OptionalFields (attributes; the
+//               last the optional fields both particle sets hold, core/optional_fields.hpp)
 //   /Run        Time, Step, SnapshotNumber, NextSnapshotTime, ParticleUpdates, SegmentBegin,
 //               SegmentEnd, TimelineTick, BoxSize, PeriodicBox, StartParticleCount,
 //               StartTotalMass, EnergyIn, EnergyOut, PMStepBegin, PMStepEnd (attributes; the
 //               TreePM step's ticks, both TimelineTick between steps); DrivingState (uint64 words of the
 //               turbulence driving's state, DrivingStateBytes long; only with driving)
-//   /Particles  one rank-1 dataset per name of Particles::field_names ("id", "pos.x", ...): the
+//   /Particles  one rank-1 dataset per field the particles hold (Particles::field_names: "id",
+//               "pos.x", ...; of the optional fields those OptionalFields names): the
 //               particles the rank owns, in their array order (float64; id uint64)
 //   /Steps      TimeBin, StepBegin, StepEnd of the same particles (uint64)
 //   /Ghosts, /GhostSteps  the same for the rank's ghosts (copies of other ranks' particles), in
@@ -33,6 +35,7 @@
 #include "psph/app/particle_totals.hpp"
 #include "psph/core/box.hpp"
 #include "psph/core/collisionless.hpp"
+#include "psph/core/optional_fields.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/domain/domain_state.hpp"
 #include "psph/io/hdf5_handle.hpp"
@@ -44,8 +47,9 @@ namespace psph {
 // Bumped whenever the layout or the meaning of any saved value changes; a set of another
 // version is refused.
 // 2: ghosts and domain state; 3: driving, /Tree; 4: EnergyOut, the heat_removed field;
-// 5: /Collisionless; 6: acc_pm, potential_pm (fields of both), PMStepBegin, PMStepEnd
-inline constexpr int restart_format_version = 6;
+// 5: /Collisionless; 6: acc_pm, potential_pm (fields of both), PMStepBegin, PMStepEnd;
+// 7: OptionalFields, and only the fields it names of the optional ones
+inline constexpr int restart_format_version = 7;
 
 struct RestartHeader {
   int format_version = restart_format_version;
@@ -57,6 +61,7 @@ struct RestartHeader {
   double total_mass = 0.0;            // of the whole set (particle_totals)
   std::string physics_keys;           // physics_keys_text() of the run's parameter file
   std::string physics_checksum;       // keys_checksum(physics_keys)
+  OptionalFields fields;              // the optional fields the particles hold
 };
 
 // The run's scalars: the clock and counters of Simulation and the stepper's segment.
@@ -90,7 +95,8 @@ void write_restart_file(const std::filesystem::path& path, const RestartHeader& 
 // An open restart file whose header and run were read and checked; the particles are read on
 // demand. Every problem throws psph::InputError("<file>: <object>: <problem>"): not HDF5 or
 // truncated, another FormatVersion, a missing or mistyped attribute or dataset, a dataset
-// without ParticlesInFile rows, a step outside the timeline.
+// without ParticlesInFile rows, a step outside the timeline. The particle sets read into are
+// made to hold the file's OptionalFields (hold_optional_fields).
 class RestartFileReader {
  public:
   explicit RestartFileReader(const std::filesystem::path& path);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "psph/core/box.hpp"
+#include "psph/core/optional_fields.hpp"
 #include "psph/core/reductions.hpp"
 #include "psph/core/units.hpp"
 #include "psph/gravity/gravity_config.hpp"
@@ -39,6 +40,7 @@ struct RunSetup {
   double time_between_snapshots;  // 0: snapshots only at TimeBegin and TimeMax
   bool output_accelerations;
   int power_spectrum_grid;  // PowerSpectrumGrid: N of the N^3 spectra grid, 0: no spectra
+  OptionalFields fields;    // the particle fields its physics needs beyond the common ones
 };
 
 // The box from BoxSize (one value: a cube; three: x y z) or, when BoxSize is absent, from the IC

@@ -20,8 +20,8 @@ namespace psph {
 void check_particle_state(const Particles& p, std::span<const std::uint32_t> idx, long step,
                           double time);
 
-// The name check_particle_state() uses for each double field, in for_each_field() order
-// ("pos.x", "mass", ...); "field #k" for a field this file does not know yet.
+// The name check_particle_state() uses for each double field p holds, in for_each_field() order
+// (its Particles::field_names: "pos.x", "mass", ...).
 std::vector<std::string> particle_field_names(const Particles& p);
 
 }  // namespace psph

@@ -13,8 +13,8 @@ namespace psph {
 // Collisionless particles (GADGET types 1-5: halo, disk, bulge, stars, boundary) in
 // structure-of-arrays form, apart from the gas (Particles): they feel and exert gravity only, so
 // the hydro loops never see them (docs/architecture.md, "Collisionless particles"). The same
-// interface as Particles: every field is listed once in for_each_field(), with its name in
-// field_names (restart files), and resize(), permute() and append() act on all of them.
+// interface as Particles: every field is listed once in for_each_slot(), with its name in
+// field_names (restart files), and resize(), permute() and append() act on all it holds.
 struct Collisionless {
   std::vector<std::uint64_t> id;
   std::vector<std::uint8_t> type;  // GADGET particle type, 1..5
@@ -24,17 +24,35 @@ struct Collisionless {
   std::vector<double> potential;     // phi then, without the self-energy
   std::vector<double> grav_acc_old;  // |acc + acc_pm| then: the relative criterion's |a_old|
   Vec3Field acc_pm;                  // TreePM: the mesh's field of the last PM step (Particles)
-  std::vector<double> potential_pm;  // its part of potential
+  std::vector<double> potential_pm;  // its part of potential (both only with TreePM)
+
+  // Of the optional fields (core/optional_fields.hpp) only long_range applies: acc_pm and
+  // potential_pm exist with TreePM alone; the gravity fields always (these particles need it).
+  OptionalFields optional;
 
   std::size_t size() const { return id.size(); }
 
+  // Calls f(field, held) for every field in field_names order (Particles::for_each_slot).
+  template <class F>
+  void for_each_slot(F&& f) {
+    f(id, true);
+    f(type, true);
+    for (auto* v : {&pos, &vel, &acc})
+      for (auto& c : *v) f(c, true);
+    for (auto& c : acc_pm) f(c, optional.long_range);
+    for (auto* s : {&mass, &potential, &grav_acc_old}) f(*s, true);
+    f(potential_pm, optional.long_range);
+  }
+  template <class F>
+  void for_each_slot(F&& f) const {
+    const_cast<Collisionless&>(*this).for_each_slot(
+        [&f](auto& field, bool held) { f(std::as_const(field), held); });
+  }
   template <class F>
   void for_each_field(F&& f) {
-    f(id);
-    f(type);
-    for (auto* v : {&pos, &vel, &acc, &acc_pm})
-      for (auto& c : *v) f(c);
-    for (auto* s : {&mass, &potential, &grav_acc_old, &potential_pm}) f(*s);
+    for_each_slot([&f](auto& field, bool held) {
+      if (held) f(field);
+    });
   }
   template <class F>
   void for_each_field(F&& f) const {

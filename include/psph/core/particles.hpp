@@ -6,13 +6,16 @@
 #include <utility>
 #include <vector>
 
+#include "psph/core/optional_fields.hpp"
+
 namespace psph {
 
 using Vec3Field = std::array<std::vector<double>, 3>;
 
 // Gas particles in structure-of-arrays form: one contiguous array per field, indexed 0..size()-1.
-// Every field is listed once in for_each_field(), which is what resize(), permute() and (later)
-// MPI exchange and restart files use, so adding a field here is the only change they need.
+// Every field is listed once in for_each_slot(), which is what resize(), permute(), the MPI
+// exchange and restart files use (through for_each_field(): the fields held), so adding a field
+// here (and its name in field_names) is the only change they need.
 struct Particles {
   // --- state read from ICs and evolved ---
   std::vector<std::uint64_t> id;
@@ -39,14 +42,14 @@ struct Particles {
   Vec3Field acc;
   std::vector<double> dthermal_dt;  // dA/dt or du/dt, whichever the formulation evolves
   std::vector<double> vsig_max;     // largest signal velocity with any neighbour
-  Vec3Field drive_acc;              // the turbulence driving's share of acc (zero without it)
+  Vec3Field drive_acc;              // the turbulence driving's share of acc (only with it)
   std::vector<double> heat_removed;  // du/dt of the dissipative heating an isothermal gas
-                                     // gives its heat bath (zero for adiabatic gas)
+                                     // gives its heat bath (only for isothermal gas)
 
-  // --- self-gravity (zero without it; gravity/self_gravity.hpp) ---
+  // --- self-gravity (only with it; gravity/self_gravity.hpp) ---
   std::vector<double> potential;     // phi_i of the last force computation, without self-energy
   std::vector<double> grav_acc_old;  // |a_grav| then: the relative opening criterion's |a_old|
-  // TreePM in a periodic box: the mesh's long-range field of the last PM step (zero otherwise),
+  // TreePM in a periodic box: the mesh's long-range field of the last PM step (only then),
   // kicked at the PM steps' ends (timestep/long_range_stepper.hpp); acc holds the rest.
   Vec3Field acc_pm;
   std::vector<double> potential_pm;  // its part of potential
@@ -55,25 +58,48 @@ struct Particles {
   Vec3Field vel_pred;                // predicted velocity
   std::vector<double> thermal_pred;  // predicted A or u, whichever the formulation evolves
 
+  // Which of drive_acc, heat_removed, potential, grav_acc_old, acc_pm and potential_pm this set
+  // holds (core/optional_fields.hpp); the others are empty. Set before the first resize() with
+  // hold_optional_fields(), which also sizes them.
+  OptionalFields optional;
+
   std::size_t size() const { return id.size(); }
 
+  // Calls f(field, held) for every field in field_names order; held: whether this set holds it.
   template <class F>
-  void for_each_field(F&& f) {
-    f(id);
-    for (auto* v : {&pos, &vel, &acc, &vel_pred, &drive_acc, &acc_pm})
-      for (auto& c : *v) f(c);
+  void for_each_slot(F&& f) {
+    f(id, true);
+    for (auto* v : {&pos, &vel, &acc, &vel_pred})
+      for (auto& c : *v) f(c, true);
+    for (auto& c : drive_acc) f(c, optional.driving);
+    for (auto& c : acc_pm) f(c, optional.long_range);
     for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
                     &ytilde, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
-                    &dthermal_dt, &vsig_max, &thermal_pred, &heat_removed, &potential,
-                    &grav_acc_old, &potential_pm})
-      f(*s);
+                    &dthermal_dt, &vsig_max, &thermal_pred})
+      f(*s, true);
+    f(heat_removed, optional.isothermal);
+    f(potential, optional.gravity);
+    f(grav_acc_old, optional.gravity);
+    f(potential_pm, optional.long_range);
+  }
+  template <class F>
+  void for_each_slot(F&& f) const {
+    const_cast<Particles&>(*this).for_each_slot(
+        [&f](auto& field, bool held) { f(std::as_const(field), held); });
+  }
+  // Every field this set holds (the ones resize(), permute(), MPI records and restart files see).
+  template <class F>
+  void for_each_field(F&& f) {
+    for_each_slot([&f](auto& field, bool held) {
+      if (held) f(field);
+    });
   }
   // The same visit, read-only (restart files, checks).
   template <class F>
   void for_each_field(F&& f) const {
     const_cast<Particles&>(*this).for_each_field([&f](auto& field) { f(std::as_const(field)); });
   }
-  // The name of each array for_each_field() visits, in its order; vector fields per component.
+  // The name of each array for_each_slot() visits, in its order; vector fields per component.
   // A new field needs its name here too (restart files; test_restart_file checks the list).
   static constexpr std::array<const char*, 41> field_names{
       "id",

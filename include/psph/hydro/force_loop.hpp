@@ -196,7 +196,6 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
     p.dthermal_dt[i] = 0.0;
     return;
   }
-  p.heat_removed[i] = 0.0;
   if constexpr (Form::evolves == ThermalVariable::energy) {
     p.dthermal_dt[i] = (s.du_adiabatic + s.du_dissipative) * m_inv;  // docs/equations.md eq. (3)
   } else {

@@ -24,7 +24,8 @@ class DrivingWork {
  public:
   // Remembers the velocities of the particles [0, owned).
   void before(const Particles& p, std::size_t owned);
-  // The energy exchanged in the kicks since before() by this rank's particles.
+  // The energy exchanged in the kicks since before() by this rank's particles (each term 0 when
+  // p does not hold its field: drive_acc, heat_removed).
   KickEnergy after(const Particles& p) const;
 
  private:
