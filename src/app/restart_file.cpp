@@ -314,13 +314,14 @@ void read_particles(const h5::Location& root, const char* group_name, P& p, std:
 }
 
 // The collisionless particles and their steps, appended to c (made to hold `fields`) and steps;
-// their types must be 1-5.
+// their types must be 1-5. None (a gas-only run's file): nothing to read.
 void read_collisionless(const h5::Location& root, OptionalFields fields, Collisionless& c,
                         ParticleSteps& steps) {
   const h5::Group group = h5::open_group(root, "Collisionless");
   const h5::Location at{group.get(), root.file, root.child("Collisionless")};
   const std::size_t n = h5::rows_of(at, "id"), offset = c.size();
   hold_optional_fields(c, fields);
+  if (n == 0) return;
   c.resize(offset + n);
   steps.resize(offset + n);
   read_particles(root, "Collisionless", c, offset, n);
@@ -393,6 +394,9 @@ void write_restart_file(const std::filesystem::path& path, const RestartHeader& 
                         std::size_t begin, std::size_t end, const DomainState& domain,
                         const Vec3Field& tree_build, const Collisionless& c,
                         const ParticleSteps& c_steps) {
+  const bool c_differs = c.size() > 0 && c.optional.long_range != header.fields.long_range;
+  if (p.optional != header.fields || c_differs)
+    throw std::logic_error("write_restart_file: the particles hold other fields than its header");
   const h5::QuietErrors quiet;
   h5::File handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   if (!handle.valid()) throw RunError(path.string() + ": cannot create file" + h5::error_detail());

@@ -85,7 +85,8 @@ struct RestartRun {
 // [end, end + domain.halo.ghosts), the domain state and the tree's build positions (rows
 // [begin, end + ghosts) of tree_build, or none if it is empty) and the collisionless particles c
 // with their steps to path, then syncs the file to disk. Throws
-// psph::RunError("<file>: <object>: <problem>").
+// psph::RunError("<file>: <object>: <problem>"); std::logic_error if p (or c, unless empty)
+// holds other optional fields than header.fields.
 void write_restart_file(const std::filesystem::path& path, const RestartHeader& header,
                         const RestartRun& run, const Particles& p, const ParticleSteps& steps,
                         std::size_t begin, std::size_t end, const DomainState& domain = {},
