@@ -65,17 +65,14 @@ std::vector<int> HierarchicalStepper::requested_bins(const Particles& p,
   return bins;
 }
 
-// Every particle's own step and its bin (the ghosts' from their copies; the active ones' are
-// replaced by their owners' when the limiter shares them).
-OwnSteps HierarchicalStepper::own_steps(const Particles& p) const {
-  OwnSteps own{std::vector<double>(p.size()), std::vector<int>(p.size())};
-  const auto n = static_cast<std::int64_t>(p.size());
+// The own steps the limiter compares: the active particles' new ones, set here, and the others'
+// from the start of their steps (the ghosts' from their copies; the active ghosts' are replaced
+// by their owners' when the limiter shares them). Only the active particles are evaluated.
+OwnSteps HierarchicalStepper::own_steps(Particles& p, std::span<const std::uint32_t> active) const {
+  const auto n = static_cast<std::int64_t>(active.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
-  for (std::int64_t j = 0; j < n; ++j) {
-    own.dt[j] = unchecked_timestep(p, static_cast<std::uint32_t>(j), cfg_);
-    own.bin[j] = timeline_.bin_for(own.dt[j]);
-  }
-  return own;
+  for (std::int64_t k = 0; k < n; ++k) p.own_dt[active[k]] = unchecked_timestep(p, active[k], cfg_);
+  return {p.own_dt, timeline_};
 }
 
 void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
@@ -93,7 +90,7 @@ void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
   ghosts.active = active_ghosts(ghosts.owned_of(p.size()));
   if (cfg_.individual && cfg_.limiter)
     wake_ups = limiter_.apply(tree, p, steps_, active, now_, cfg_.limiter_bins, bins,
-                              own_steps(p), ghosts);
+                              own_steps(p, active), ghosts);
   for (std::size_t k = 0; k < active.size(); ++k) {
     const std::uint32_t i = active[k];
     steps_.bin[i] = bins[k];

@@ -61,11 +61,15 @@ struct Scatter {
   }
 };
 
-// The smallest own bin of any particle, owned or ghost (0 if none is at least one tick).
-int lowest_own_bin(std::span<const int> bins) {
+// The smallest own bin of any particle, owned or ghost (0 if none is at least one tick): the bin
+// of the shortest own step, bins growing with the step, unless that one is below a tick.
+int lowest_own_bin(const OwnSteps& own) {
+  if (own.dt.empty()) return 0;
+  const int shortest = own.timeline.bin_for(*std::min_element(own.dt.begin(), own.dt.end()));
+  if (shortest >= 0) return shortest;
   int lowest = std::numeric_limits<int>::max();
-  for (const int b : bins)
-    if (b >= 0) lowest = std::min(lowest, b);
+  for (std::size_t j = 0; j < own.dt.size(); ++j)
+    if (const int b = own.bin(j); b >= 0) lowest = std::min(lowest, b);
   return lowest == std::numeric_limits<int>::max() ? 0 : lowest;
 }
 
@@ -88,7 +92,7 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
                              std::span<const std::uint32_t> active, int L, std::span<int> bins) {
   const std::vector<int> requested(bins.begin(), bins.end());
   const BinRange range = bin_range(compared);
-  const int lowest_own = lowest_own_bin(own.bin);
+  const int lowest_own = lowest_own_bin(own);
   highest_ = range.highest;
   wakes_by_vsig_ = std::ldexp(lowest_signal_velocity(vsig), L);
   std::vector<std::uint32_t> searched;
@@ -105,7 +109,8 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
       const std::uint32_t j = n.index[m];
       if (j == i) continue;
       lowest = std::min(lowest, compared[j]);
-      if (own.dt[i] < 2.0 * own.dt[j] && own.bin[j] >= 0) shared = std::min(shared, own.bin[j]);
+      if (own.dt[i] < 2.0 * own.dt[j])
+        if (const int b = own.bin(j); b >= 0) shared = std::min(shared, b);
     }
     bins[k] = std::min(shared, lowest + L);
     if (bins[k] + L >= highest_ && vsig[i] <= wakes_by_vsig_) return;  // its scatter does nothing
@@ -144,7 +149,6 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
   std::vector<double> vsig(p.vsig_max.begin(), p.vsig_max.end());
   ghosts.share_values(vsig);
   ghosts.share_values(own.dt);
-  ghosts.share_values(own.bin);
   neighbours_.resize(active.size());
   gather(tree, p, compared, vsig, own, active, L, bins);
   std::vector<int> gathered = std::move(compared);

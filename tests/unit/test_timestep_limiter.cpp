@@ -125,8 +125,9 @@ TEST(TimestepLimiter, WakesMidStepNeighboursToTheEndOfTheFastStep) {
   std::vector<int> bins{40};
   TimestepLimiter limiter;
   const std::vector<std::uint32_t> active{fast};
-  OwnSteps own{std::vector<double>(p.size(), 1.0), std::vector<int>(p.size(), Timeline::max_bin)};
-  own.dt[fast] = std::ldexp(1.0, -10), own.bin[fast] = 40;
+  // On the unit timeline one tick is 2^-50: own steps 1 (bin 50) and 2^-10 (bin 40).
+  OwnSteps own{std::vector<double>(p.size(), 1.0), Timeline{0.0, 1.0}};
+  own.dt[fast] = std::ldexp(1.0, -10);
   const std::vector<WakeUp> wake_ups = limiter.apply(tree, p, steps, active, now, 2, bins, own);
   EXPECT_EQ(bins[0], 40);  // its neighbours' bins (50) do not limit it
   std::vector<Tick> end(p.size(), Timeline::ticks);
@@ -144,9 +145,10 @@ TEST(TimestepLimiter, WakesMidStepNeighboursToTheEndOfTheFastStep) {
 }
 
 // Neighbours within a factor 2 of each other's own step share the lower bin: on a lattice at a
-// synchronisation point, particle a (own step 1.5, bin 41) next to b (own step 1, bin 40) takes
-// b's bin 40; c, next to a particle of own step 0.7 (bin 39) but with 1.5 >= 2 x 0.7, keeps
-// its 41; a particle with no faster neighbour keeps its own bin.
+// synchronisation point, particle a (own step 2.4 u, bin 41, u = 2^-10 of the unit timeline's
+// 2^50 ticks) next to b (own step 1.5 u, bin 40) takes b's bin 40; c, next to a particle of own
+// step 0.7 u (bin 39) but with 2.4 >= 2 x 0.7, keeps its 41; a particle with no faster neighbour
+// keeps its own bin.
 TEST(TimestepLimiter, NeighboursWithinAFactorTwoOfStepShareTheLowerBin) {
   std::mt19937_64 rng(5);
   Particles p = stretched_lattice(8, 0.0, 0.1, rng);
@@ -173,12 +175,16 @@ TEST(TimestepLimiter, NeighboursWithinAFactorTwoOfStepShareTheLowerBin) {
   steps.resize(p.size());
   std::fill(steps.bin.begin(), steps.bin.end(), 41);
   std::fill(steps.end.begin(), steps.end.end(), Timeline::step(41));
-  OwnSteps own{std::vector<double>(p.size(), 1.5), std::vector<int>(p.size(), 41)};
-  own.dt[b] = 1.0, own.bin[b] = 40;
-  own.dt[f] = 0.7, own.bin[f] = 39;
+  const double u = std::ldexp(1.0, -10);
+  OwnSteps own{std::vector<double>(p.size(), 2.4 * u), Timeline{0.0, 1.0}};
+  own.dt[b] = 1.5 * u;
+  own.dt[f] = 0.7 * u;
+  ASSERT_EQ(own.bin(a), 41);
+  ASSERT_EQ(own.bin(b), 40);
+  ASSERT_EQ(own.bin(f), 39);
   std::vector<std::uint32_t> active(p.size());
-  for (std::uint32_t k = 0; k < p.size(); ++k) active[k] = k;
-  std::vector<int> bins(own.bin);
+  std::vector<int> bins(p.size());
+  for (std::uint32_t k = 0; k < p.size(); ++k) active[k] = k, bins[k] = own.bin(k);
   TimestepLimiter limiter;
   const std::vector<WakeUp> wake_ups = limiter.apply(tree, p, steps, active, 0, 2, bins, own);
   EXPECT_TRUE(wake_ups.empty());
@@ -187,7 +193,7 @@ TEST(TimestepLimiter, NeighboursWithinAFactorTwoOfStepShareTheLowerBin) {
   EXPECT_EQ(bins[c], 41);
   EXPECT_EQ(bins[f], 39);
   for (std::uint32_t k = 0; k < p.size(); ++k)
-    EXPECT_EQ(bins[k], neighbours(k, b) && k != f ? 40 : own.bin[k]) << "particle " << k;
+    EXPECT_EQ(bins[k], neighbours(k, b) && k != f ? 40 : own.bin(k)) << "particle " << k;
 }
 
 // One particle with constant acceleration and entropy rate: a step [0, 1] cut at t = 1/4 to end

@@ -49,8 +49,9 @@ namespace psph {
 // 2: ghosts and domain state; 3: driving, /Tree; 4: EnergyOut, the heat_removed field;
 // 5: /Collisionless; 6: acc_pm, potential_pm (fields of both), PMStepBegin, PMStepEnd;
 // 7: OptionalFields, and only the fields it names of the optional ones; 8: dthermal_dt of
-// pressure-entropy is the rate of A^(1/gamma) (EvolvedField::kick_exponent), the y_rate field
-inline constexpr int restart_format_version = 8;
+// pressure-entropy is the rate of A^(1/gamma) (EvolvedField::kick_exponent), the y_rate field;
+// 9: the own_dt field
+inline constexpr int restart_format_version = 9;
 
 struct RestartHeader {
   int format_version = restart_format_version;

@@ -60,6 +60,10 @@ struct Particles {
   Vec3Field vel_pred;                // predicted velocity
   std::vector<double> thermal_pred;  // predicted A or u, whichever the formulation evolves
 
+  // --- time steps ---
+  std::vector<double> own_dt;  // the step its own criteria asked for when its step began (the
+                               // limiter's shared bins: timestep/timestep_limiter.hpp)
+
   // Which of drive_acc, heat_removed, potential, grav_acc_old, acc_pm and potential_pm this set
   // holds (core/optional_fields.hpp); the others are empty. Set before the first resize() with
   // hold_optional_fields(), which also sizes them.
@@ -77,7 +81,7 @@ struct Particles {
     for (auto& c : acc_pm) f(c, optional.long_range);
     for (auto* s : {&mass, &entropy, &internal_energy, &h, &density, &num_ngb, &weight, &y,
                     &ytilde, &y_rate, &gradh, &pressure, &sound_speed, &div_v, &curl_v, &alpha,
-                    &dthermal_dt, &vsig_max, &thermal_pred})
+                    &dthermal_dt, &vsig_max, &thermal_pred, &own_dt})
       f(*s, true);
     f(heat_removed, optional.isothermal);
     f(potential, optional.gravity);
@@ -103,14 +107,14 @@ struct Particles {
   }
   // The name of each array for_each_slot() visits, in its order; vector fields per component.
   // A new field needs its name here too (restart files; test_restart_file checks the list).
-  static constexpr std::array<const char*, 42> field_names{
+  static constexpr std::array<const char*, 43> field_names{
       "id",
       "pos.x", "pos.y", "pos.z", "vel.x", "vel.y", "vel.z",
       "acc.x", "acc.y", "acc.z", "vel_pred.x", "vel_pred.y", "vel_pred.z",
       "drive_acc.x", "drive_acc.y", "drive_acc.z", "acc_pm.x", "acc_pm.y", "acc_pm.z",
       "mass", "entropy", "internal_energy", "h", "density", "num_ngb", "weight", "y", "ytilde",
       "y_rate", "gradh", "pressure", "sound_speed", "div_v", "curl_v", "alpha", "dthermal_dt",
-      "vsig_max", "thermal_pred", "heat_removed", "potential", "grav_acc_old", "potential_pm"};
+      "vsig_max", "thermal_pred", "own_dt", "heat_removed", "potential", "grav_acc_old", "potential_pm"};
 
   void resize(std::size_t n) {
     for_each_field([n](auto& field) { field.resize(n); });

@@ -82,7 +82,7 @@ class HierarchicalStepper {
  private:
   std::vector<int> requested_bins(const Particles& p, std::span<const std::uint32_t> active,
                                   int max_bin, std::string& error) const;
-  OwnSteps own_steps(const Particles& p) const;
+  OwnSteps own_steps(Particles& p, std::span<const std::uint32_t> active) const;
 
   TimestepConfig cfg_;
   ViscosityConfig viscosity_;  // of the alpha evolution in the kicks

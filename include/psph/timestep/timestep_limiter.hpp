@@ -13,6 +13,7 @@
 #include "psph/core/particles.hpp"
 #include "psph/timestep/ghost_steps.hpp"
 #include "psph/timestep/particle_steps.hpp"
+#include "psph/timestep/timeline.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {
@@ -23,8 +24,9 @@ struct WakeUp {
   Tick end;
 };
 
-// The step each particle (owned and ghost) asks for by its own criteria, dt, and the bin of
-// that step, bin (-1 below one tick). An active particle i whose dt_i is below 2 dt_j of a
+// The step each particle (owned and ghost) asked for by its own criteria when its current step
+// began, dt (Particles::own_dt), and the bin of that step on the timeline, bin(j) (-1 below one
+// tick). An active particle i whose dt_i is below 2 dt_j of a
 // neighbour j takes at most bin_j: the power-of-two bins would otherwise put two particles with
 // nearly equal steps a factor 2 apart, so that the interaction of a pair whose forces change
 // together is sampled at different times by its two sides (the energy error of mixed bins,
@@ -32,7 +34,9 @@ struct WakeUp {
 // other: nothing cascades. The owned active particles' values reach the ghosts with the bins.
 struct OwnSteps {
   std::vector<double> dt;
-  std::vector<int> bin;
+  Timeline timeline;
+
+  int bin(std::size_t j) const { return timeline.bin_for(dt[j]); }
 };
 
 class TimestepLimiter {
