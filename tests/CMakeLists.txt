@@ -63,7 +63,7 @@ foreach(problem sod sedov)
                    $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR} ${problem} 2 3 4)
   set_tests_properties(mpi_${problem}_ranks_agree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endforeach()
-# Adaptive Sod: some ranks have every particle active while others do not.
+# Adaptive Sod: some ranks have every particle in the density set while others do not.
 add_test(NAME mpi_sod_adaptive_ranks_agree
          COMMAND ${PSPH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_agreement.py
                  $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR} sod 2 --adaptive --time-max 0.2)

@@ -260,18 +260,9 @@ def test_global_step_error_is_second_order(sedov_run):
 def test_limiter_off_loses_conservation(sedov_run, formulation):
     # Without the limiter, cold particles on long steps are hit mid-step by the blast (Hopkins
     # 2012 §3.2, footnote 6). Measured dE/E at this size: 5.7e-2, 2.8e-2, -3.1e-2 against
-    # 3.2e-4, 3.6e-4, 6.8e-5 with it (100-450x); the limiter must gain at least 10x. Or the run
-    # cannot go on: a particle that integrates over its whole long step the rate the arriving
-    # blast gave it can be kicked to u < 0 (Saitoh & Makino 2009, §2), which psph refuses with a
-    # one-line error. Pressure-energy does so since the inactive neighbours' kernel sums are
-    # predicted rather than recomputed (2026-12-24; before: -3.1e-2).
+    # 3.2e-4, 3.6e-4, 6.8e-5 with it (100-450x); the limiter must gain at least 10x.
     with_limiter = sedov_run(formulation).energy
-    try:
-        without = sedov_run(formulation, TimestepLimiter=0).energy
-    except AssertionError as stopped:
-        assert "would become" in str(stopped), str(stopped)
-        print(f"{formulation}: dE/E {with_limiter:.2e} with the limiter; stopped without it")
-        return
+    without = sedov_run(formulation, TimestepLimiter=0).energy
     print(f"{formulation}: dE/E {with_limiter:.2e} with the limiter, {without:.2e} without")
     assert abs(without) >= 10.0 * abs(with_limiter)
 
