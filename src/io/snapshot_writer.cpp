@@ -128,10 +128,8 @@ void check_fields(const P& p, std::size_t n, std::span<const SnapshotFieldOf<P>>
 
 // This rank's first n values of f in the ID order: vectors as (N, 3) rows, derived columns
 // computed first.
-Column ordered(const std::vector<double>& field, std::size_t n, const IdOrder& order) {
-  return {order.apply(std::span(field).first(n)), 1};
-}
-Column ordered(const std::vector<std::uint64_t>& field, std::size_t n, const IdOrder& order) {
+template <class T>
+Column ordered(const std::vector<T>& field, std::size_t n, const IdOrder& order) {
   return {order.apply(std::span(field).first(n)), 1};
 }
 Column ordered(const Vec3Field& field, std::size_t n, const IdOrder& order) {

@@ -66,13 +66,14 @@ std::vector<int> HierarchicalStepper::requested_bins(const Particles& p,
   return bins;
 }
 
-// The own steps the limiter compares: the active particles' new ones, set here, and the others'
-// from the start of their steps (the ghosts' from their copies; the active ghosts' are replaced
-// by their owners' when the limiter shares them). Only the active particles are evaluated.
-OwnSteps HierarchicalStepper::own_steps(Particles& p, std::span<const std::uint32_t> active) const {
+// The own steps the limiter compares: the active particles' new ones, set here and sent to their
+// ghosts, and the others' from the start of their steps. Only the active particles are evaluated.
+OwnSteps HierarchicalStepper::own_steps(Particles& p, std::span<const std::uint32_t> active,
+                                        const GhostSteps& ghosts) const {
   const auto n = static_cast<std::int64_t>(active.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) p.own_dt[active[k]] = unchecked_timestep(p, active[k], cfg_);
+  ghosts.share_values(p.own_dt);
   return {p.own_dt, timeline_};
 }
 
@@ -91,7 +92,7 @@ void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
   ghosts.active = active_ghosts(ghosts.owned_of(p.size()));
   if (cfg_.individual && cfg_.limiter)
     wake_ups = limiter_.apply(tree, p, steps_, active, now_, cfg_.limiter_bins, bins,
-                              own_steps(p, active), ghosts);
+                              own_steps(p, active, ghosts), ghosts);
   for (std::size_t k = 0; k < active.size(); ++k) {
     const std::uint32_t i = active[k];
     steps_.bin[i] = bins[k];

@@ -13,21 +13,23 @@
 namespace psph {
 namespace {
 
-// v^e + rate dt for the kicked power e of the evolved variable v (EvolvedField).
+// v^e, the kicked power of the evolved variable v (EvolvedField); power(w, 1 / e) undoes it.
+double power(double v, double e) { return e == 1.0 ? v : std::pow(v, e); }
+
+// v^e + rate dt.
 double kicked_power(double value, double rate, double dt, double e) {
-  return (e == 1.0 ? value : std::pow(value, e)) + rate * dt;
+  return power(value, e) + rate * dt;
 }
 
 RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_view what,
                               const EvolvedField& evolved, double old_value, double dt) {
   const double e = evolved.kick_exponent;
-  const std::string power = e == 1.0 ? "" : fmt::format(" (its power {:.6g}, which kicks advance)", e);
+  const std::string kicked = e == 1.0 ? "" : fmt::format(" (its power {:.6g}, which kicks advance)", e);
   return RunError(fmt::format(
       "{}: {} of particle ID {} at ({:.9g}, {:.9g}, {:.9g}){} would become {:.6g} (from {:.6g} "
       "with rate {:.6g} over dt = {:.6g})",
-      what, evolved.name, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], power,
-      kicked_power(old_value, p.dthermal_dt[i], dt, e), e == 1.0 ? old_value : std::pow(old_value, e),
-      p.dthermal_dt[i], dt));
+      what, evolved.name, p.id[i], p.pos[0][i], p.pos[1][i], p.pos[2][i], kicked,
+      kicked_power(old_value, p.dthermal_dt[i], dt, e), power(old_value, e), p.dthermal_dt[i], dt));
 }
 
 // Advances field[i]^e by rate[i] * dt_of(k) for i = index(k), k < n (e = evolved.kick_exponent);
@@ -42,7 +44,7 @@ std::int64_t advance_thermal(std::vector<double>& field, const std::vector<doubl
     const std::uint32_t i = index(k);
     if (rate[i] == 0.0) continue;
     const double next = kicked_power(field[i], rate[i], dt_of(k), e);
-    if (next > 0.0) field[i] = e == 1.0 ? next : std::pow(next, 1.0 / e);
+    if (next > 0.0) field[i] = power(next, 1.0 / e);
     else bad = std::min(bad, k);
   }
   return bad;

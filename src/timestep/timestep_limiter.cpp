@@ -61,16 +61,12 @@ struct Scatter {
   }
 };
 
-// The smallest own bin of any particle, owned or ghost (0 if none is at least one tick): the bin
-// of the shortest own step, bins growing with the step, unless that one is below a tick.
+// A lower bound of every own bin present, owned or ghost: the bin of the shortest own step (bins
+// grow with the step), 0 if that is below a tick. It only decides which particles the gather
+// searches, so a bound below the true lowest bin costs searches, never a result.
 int lowest_own_bin(const OwnSteps& own) {
   if (own.dt.empty()) return 0;
-  const int shortest = own.timeline.bin_for(*std::min_element(own.dt.begin(), own.dt.end()));
-  if (shortest >= 0) return shortest;
-  int lowest = std::numeric_limits<int>::max();
-  for (std::size_t j = 0; j < own.dt.size(); ++j)
-    if (const int b = own.bin(j); b >= 0) lowest = std::min(lowest, b);
-  return lowest == std::numeric_limits<int>::max() ? 0 : lowest;
+  return std::max(own.timeline.bin_for(*std::min_element(own.dt.begin(), own.dt.end())), 0);
 }
 
 // The smallest signal velocity of any particle, owned or ghost.
@@ -113,11 +109,12 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
         if (const int b = own.bin(j); b >= 0) shared = std::min(shared, b);
     }
     bins[k] = std::min(shared, lowest + L);
-    if (bins[k] + L >= highest_ && vsig[i] <= wakes_by_vsig_) return;  // its scatter does nothing
+    if (!scatter_acts(bins[k], vsig[i], L)) return;
     for (std::size_t m = 0; m < n.size(); ++m)
       if (n.index[m] != i) neighbours_[k].push_back(n.index[m]);
   });
 }
+
 // The active ghosts' part of the scatter pass, over their owned neighbours. A ghost whose
 // gathered bin is within L of every bin present and whose signal velocity is within 2^L of
 // every one present changes nothing and is skipped.
@@ -129,15 +126,16 @@ void TimestepLimiter::scatter_from_ghosts(const Octree& tree, const Particles& p
   const Scatter scatter{steps, slot_, gathered, vsig, bins, wake, ghosts.owned_of(p.size()), ti, L};
   std::vector<std::uint32_t> searched;
   for (const std::uint32_t i : ghosts.active)
-    if (gathered[i] + L < highest_ || vsig[i] > wakes_by_vsig_) searched.push_back(i);
+    if (scatter_acts(gathered[i], vsig[i], L)) searched.push_back(i);
   for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
     for (std::size_t m = 0; m < n.size(); ++m) scatter(i, gathered[i], n.index[m]);
   });
 }
+
 std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& p,
                                            const ParticleSteps& steps,
                                            std::span<const std::uint32_t> active, Tick ti, int L,
-                                           std::span<int> bins, OwnSteps own,
+                                           std::span<int> bins, const OwnSteps& own,
                                            const GhostSteps& ghosts) {
   const std::size_t owned = ghosts.owned_of(p.size());
   slot_.assign(p.size(), -1);
@@ -148,7 +146,6 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
   ghosts.share_values(compared);
   std::vector<double> vsig(p.vsig_max.begin(), p.vsig_max.end());
   ghosts.share_values(vsig);
-  ghosts.share_values(own.dt);
   neighbours_.resize(active.size());
   gather(tree, p, compared, vsig, own, active, L, bins);
   std::vector<int> gathered = std::move(compared);

@@ -126,8 +126,9 @@ TEST(TimestepLimiter, WakesMidStepNeighboursToTheEndOfTheFastStep) {
   TimestepLimiter limiter;
   const std::vector<std::uint32_t> active{fast};
   // On the unit timeline one tick is 2^-50: own steps 1 (bin 50) and 2^-10 (bin 40).
-  OwnSteps own{std::vector<double>(p.size(), 1.0), Timeline{0.0, 1.0}};
-  own.dt[fast] = std::ldexp(1.0, -10);
+  std::vector<double> own_dt(p.size(), 1.0);
+  own_dt[fast] = std::ldexp(1.0, -10);
+  const OwnSteps own{own_dt, Timeline{0.0, 1.0}};
   const std::vector<WakeUp> wake_ups = limiter.apply(tree, p, steps, active, now, 2, bins, own);
   EXPECT_EQ(bins[0], 40);  // its neighbours' bins (50) do not limit it
   std::vector<Tick> end(p.size(), Timeline::ticks);
@@ -176,9 +177,10 @@ TEST(TimestepLimiter, NeighboursWithinAFactorTwoOfStepShareTheLowerBin) {
   std::fill(steps.bin.begin(), steps.bin.end(), 41);
   std::fill(steps.end.begin(), steps.end.end(), Timeline::step(41));
   const double u = std::ldexp(1.0, -10);
-  OwnSteps own{std::vector<double>(p.size(), 2.4 * u), Timeline{0.0, 1.0}};
-  own.dt[b] = 1.5 * u;
-  own.dt[f] = 0.7 * u;
+  std::vector<double> own_dt(p.size(), 2.4 * u);
+  own_dt[b] = 1.5 * u;
+  own_dt[f] = 0.7 * u;
+  const OwnSteps own{own_dt, Timeline{0.0, 1.0}};
   ASSERT_EQ(own.bin(a), 41);
   ASSERT_EQ(own.bin(b), 40);
   ASSERT_EQ(own.bin(f), 39);

@@ -37,8 +37,12 @@ void predict_kernel_sums(Particles& p, std::span<const std::uint32_t> which, dou
     const double y = moved + p.y_rate[i] * dt;
     p.weight[i] = Form::volume::weight(p.mass[i], p.thermal_pred[i], gas.gamma);
     p.y[i] = y;
-    if constexpr (Form::h_weight::tracks_x) p.ytilde[i] = y;
-    else p.ytilde[i] *= compression, p.gradh[i] *= y / moved;
+    if constexpr (Form::h_weight::tracks_x) {
+      p.ytilde[i] = y;
+    } else {
+      p.ytilde[i] *= compression;
+      p.gradh[i] *= y / moved;
+    }
     p.density[i] *= compression;
     Form::set_pressure(p, i, gas);
   }

@@ -95,7 +95,8 @@ class HierarchicalStepper {
  private:
   std::vector<int> requested_bins(const Particles& p, std::span<const std::uint32_t> active,
                                   int max_bin, std::string& error) const;
-  OwnSteps own_steps(Particles& p, std::span<const std::uint32_t> active) const;
+  OwnSteps own_steps(Particles& p, std::span<const std::uint32_t> active,
+                     const GhostSteps& ghosts) const;
   void mark_neighbours(const Particles& p, const Octree& tree,
                        std::span<const std::uint32_t> which,
                        std::vector<std::uint8_t>& in_set) const;

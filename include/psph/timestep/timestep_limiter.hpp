@@ -25,15 +25,15 @@ struct WakeUp {
 };
 
 // The step each particle (owned and ghost) asked for by its own criteria when its current step
-// began, dt (Particles::own_dt), and the bin of that step on the timeline, bin(j) (-1 below one
-// tick). An active particle i whose dt_i is below 2 dt_j of a
-// neighbour j takes at most bin_j: the power-of-two bins would otherwise put two particles with
+// began, dt (Particles::own_dt, the ghosts' shared from their owners), and the bin of that step
+// on the timeline, bin(j) (-1 below one tick). An active particle i whose dt_i is below 2 dt_j
+// of a neighbour j takes at most bin_j: the power-of-two bins would otherwise put two particles with
 // nearly equal steps a factor 2 apart, so that the interaction of a pair whose forces change
 // together is sampled at different times by its two sides (the energy error of mixed bins,
 // docs/sedov.md). A particle so moves at most one bin below its own, and a lowered bin lowers no
-// other: nothing cascades. The owned active particles' values reach the ghosts with the bins.
+// other: nothing cascades.
 struct OwnSteps {
-  std::vector<double> dt;
+  std::span<const double> dt;
   Timeline timeline;
 
   int bin(std::size_t j) const { return timeline.bin_for(dt[j]); }
@@ -54,7 +54,8 @@ class TimestepLimiter {
   // for owned particles only: each owner finds its own, the same as on one rank.
   std::vector<WakeUp> apply(const Octree& tree, const Particles& p, const ParticleSteps& steps,
                             std::span<const std::uint32_t> active, Tick ti, int L,
-                            std::span<int> bins, OwnSteps own, const GhostSteps& ghosts = {});
+                            std::span<int> bins, const OwnSteps& own,
+                            const GhostSteps& ghosts = {});
 
  private:
   void gather(const Octree& tree, const Particles& p, std::span<const int> compared,
@@ -64,6 +65,9 @@ class TimestepLimiter {
                            const GhostSteps& ghosts, std::span<const int> gathered,
                            std::span<const double> vsig, Tick ti, int L, std::span<int> bins,
                            std::span<Tick> wake) const;
+  // Whether the scatter pass of a particle with gathered bin g and signal velocity v can change
+  // anything: some bin more than L above g, or some signal velocity below v / 2^L, is present.
+  bool scatter_acts(int g, double v, int L) const { return g + L < highest_ || v > wakes_by_vsig_; }
 
   std::vector<int> slot_;  // position of each particle in the active list, -1 if inactive
   int highest_ = 0;        // largest bin compared with, over owned and ghosts
