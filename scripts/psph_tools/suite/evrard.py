@@ -17,7 +17,7 @@ from ics.gadget_hdf5 import write_ic
 from psph_tools import evrard
 from psph_tools.snapshot import load_snapshot
 from psph_tools.suite import figures
-from psph_tools.suite.problem import Problem, RunSpec
+from psph_tools.suite.problem import Problem, RunSpec, restart_params
 from psph_tools.suite.runner import run_summary
 
 TIME_MAX, SNAPSHOT_INTERVAL, PROFILE_TIME = 3.0, 0.1, 0.8
@@ -36,9 +36,9 @@ def evrard_ic_writer(particles):
     return write
 
 
-def evrard_params(softening, formulation, time_max=TIME_MAX):
+def evrard_params(softening, formulation, size="ci", time_max=TIME_MAX):
     """psph parameters of one run: G = 1, open box, default steps and tree accuracy."""
-    return {"TimeBegin": 0.0, "TimeMax": time_max, "TimeBetSnapshot": SNAPSHOT_INTERVAL,
+    return {**restart_params(size), "TimeBegin": 0.0, "TimeMax": time_max, "TimeBetSnapshot": SNAPSHOT_INTERVAL,
             "PeriodicBoundariesOn": 0, "SelfGravity": 1, "GravityConstantInternal": 1.0,
             "SofteningGas": softening, "SphFormulation": formulation,
             "KernelType": "cubic-spline", "DesNumNgb": 32, "GammaAdiabatic": 5.0 / 3.0,
@@ -68,7 +68,7 @@ class Evrard(Problem):
 
     def runs(self, size, formulations):
         particles, softening = SIZES[size]
-        return [RunSpec(f, evrard_ic_writer(particles), evrard_params(softening, f),
+        return [RunSpec(f, evrard_ic_writer(particles), evrard_params(softening, f, size),
                         max_ranks=1) for f in formulations]
 
     def analyse(self, results, out_dir):

@@ -40,8 +40,8 @@ particle spacing (FIG4_SMALL_BOX: the 442-neighbour support, 11.0 kpc there, nee
 16 kpc of depth); at paper every target has the paper's box and 10^6 particles. The paper
 family ends at PAPER_FAMILY_END (ci: 0.7 tau_KH, three snapshots in the fit window; small:
 2 tau_KH, the paper's first Fig. 2 time, within an hour on 2 cores), at paper at the time of the
-paper's figure. Runs beyond ci write a restart set every RESTART_SECONDS of wall time
-(`scripts/suite ... --resume`).
+paper's figure. Runs beyond ci write a restart set every 15 minutes of wall time
+(problem.restart_params; `scripts/suite ... --resume`).
 """
 
 from dataclasses import dataclass, replace
@@ -57,7 +57,7 @@ from psph_tools.mixing import mixed_fraction, overturned_fraction
 from psph_tools.snapshot import load_snapshot
 from psph_tools.sph_map import box_grid, slice_map
 from psph_tools.suite import figures
-from psph_tools.suite.problem import Problem, RunSpec
+from psph_tools.suite.problem import Problem, RunSpec, restart_params
 
 END_TIME = {"ci": 1.5, "small": 3.0}  # tau_KH; paper: the time of the paper's figure
 PAPER_FAMILY_END = {"ci": 0.7, "small": 2.0}  # tau_KH, kh / kh-fig3 / kh-fig4 (module docstring)
@@ -69,7 +69,6 @@ WRAP_BY = 3.0  # tau_KH: the time by which the rolls must have wrapped
 WRAPPED_FRACTION = 0.1  # overturned fraction of the interface columns that counts as wrapped
 MAP_TIMES = {"ci": (0.5, 1.0, 1.5), "small": (1.0, 2.0, 3.0)}
 MAP_PIXELS = {"ci": 256, "small": 512, "paper": 512}
-RESTART_SECONDS = 900  # wall seconds between restart sets of the runs beyond ci
 PAPER_FAMILY = ("wengen", "fig3", "fig4")  # the targets of the Wengen IC in the paper's configuration
 CI_BOX, CI_PARTICLES = (128.0, 128.0, 80.0), 5000
 SMALL_PARTICLES = 125_000  # kh and kh-fig3 at small, in the full 256 x 256 x 16 kpc box
@@ -128,8 +127,7 @@ def kh_params(setup, size, variant, formulation, choice):
     kernel, ngb = KERNELS[choice.kernel]
     ends = PAPER_FAMILY_END if variant in PAPER_FAMILY else END_TIME
     end = ends.get(size, PAPER_END[variant])
-    restarts = {} if size == "ci" else {"CpuTimeBetRestartFile": RESTART_SECONDS}
-    return {**restarts, "TimeBegin": 0.0, "TimeMax": end * setup.tau_kh,
+    return {**restart_params(size), "TimeBegin": 0.0, "TimeMax": end * setup.tau_kh,
             "TimeBetSnapshot": SNAPSHOT_INTERVAL[size] * setup.tau_kh, "PeriodicBoundariesOn": 1,
             "SphFormulation": formulation, "SmoothingLengthWeight": "number", "KernelType": kernel,
             "DesNumNgb": ngb, "GammaAdiabatic": setup.gamma, "CourantFac": 0.075,

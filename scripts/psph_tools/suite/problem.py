@@ -9,6 +9,13 @@ from pathlib import Path
 from typing import Callable
 
 SIZES = ("ci", "small", "paper")
+RESTART_SECONDS = 900  # wall seconds between restart sets of the runs beyond ci
+
+
+def restart_params(size):
+    """The parameters that make a run beyond ci write a restart set every RESTART_SECONDS, so
+    that `scripts/suite --resume` loses at most that much of an interrupted run."""
+    return {} if size == "ci" else {"CpuTimeBetRestartFile": RESTART_SECONDS}
 
 
 @dataclass
