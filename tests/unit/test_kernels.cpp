@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -20,7 +19,6 @@
 namespace psph {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 // max |d3w/dq3| over the pieces of every kernel here, computed symbolically from their
 // definitions: 930 (Wendland C6), next 496 (C4), 418 (M6); 1e3 bounds them all.
 constexpr double kMaxD3 = 1.0e3;
