@@ -18,8 +18,11 @@ constexpr std::array<std::pair<bool OptionalFields::*, std::string_view>, 4> fla
 
 std::string to_text(OptionalFields fields) {
   std::string text;
-  for (const auto& [flag, name] : flag_names)
-    if (fields.*flag) text += (text.empty() ? "" : " ") + std::string(name);
+  for (const auto& [flag, name] : flag_names) {
+    if (!(fields.*flag)) continue;
+    if (!text.empty()) text += ' ';
+    text += name;
+  }
   return text;
 }
 
