@@ -25,9 +25,13 @@ from psph_tools.mpirun import mpirun_command
 from test_psph_run import perturbed_bcc_ic
 
 SHM = Path("/dev/shm")
-# 3456 particles, fixed steps of 5e-4 and a snapshot after each: 20 steps, 21 snapshots, about a
-# second of wall time per run on one core (several times that when the machine is shared).
-STEPS = 20
+# 3456 particles, fixed steps of 5e-4 and a snapshot after each: 10 steps, 11 snapshots, about
+# half a second of wall time per run on one core (several times that when the machine is shared).
+# Every snapshot opens a file of a new name, so each is one more chance for a locked semaphore
+# to block; with 11 a run, the 5 trials of jobs side by side still open 110-220 files (at 20
+# steps this file's two slowest cases took 77 s of the 920 s of all pytest cases, adding only
+# more of the same opens).
+STEPS = 10
 PARAMS = dict(TimeMax=STEPS * 5e-4, TimeBetSnapshot=5e-4, MaxSizeTimestep=5e-4,
               IndividualTimesteps=0, UnitLength_in_cm=1, UnitMass_in_g=1,
               UnitVelocity_in_cm_per_s=1)
@@ -147,7 +151,7 @@ def test_locked_semaphores_of_every_name_do_not_stop_a_run(tmp_path, small_ic, r
 
 @pytest.mark.parametrize("ranks,jobs", [(1, 4), (2, 2)])
 def test_jobs_side_by_side_writing_the_same_names_all_finish(tmp_path, small_ic, ranks, jobs):
-    """jobs runs at once in different directories, each writing snapshot_000 ... snapshot_020
+    """jobs runs at once in different directories, each writing snapshot_000 ... snapshot_010
     (a snapshot every step), five times over: every run finishes with all its snapshots."""
     for trial in range(5):
         dirs = [prepare(tmp_path / f"trial{trial}" / f"job{j}", small_ic) for j in range(jobs)]
