@@ -15,6 +15,11 @@ file(GLOB_RECURSE PSPH_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/turbulence/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 list(FILTER PSPH_CORE_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 target_sources(psph_core PRIVATE ${PSPH_CORE_SOURCES})
+# The standard and fmt headers most sources include, parsed once instead of in every source:
+# parsing them was about a fifth of a source's compile time, paid twice by scripts/test (the
+# Release and the sanitizer build; docs/architecture.md, "Build").
+target_precompile_headers(psph_core PRIVATE <algorithm> <array> <cmath> <cstdint> <limits>
+                          <numeric> <span> <stdexcept> <string> <vector> <fmt/format.h>)
 
 add_executable(psph app/main.cpp)
 target_link_libraries(psph PRIVATE psph_core CLI11::CLI11)

@@ -12,12 +12,26 @@ if(psph_uid STREQUAL "0")
   list(APPEND PSPH_MPIRUN_FLAGS --allow-run-as-root)
 endif()
 
+# GoogleTest and the standard headers most test programs include, precompiled once for all of
+# them (as psph_core's, src/CMakeLists.txt): a program reuses them if it was compiled with the
+# same flags, hence one definition of how a test program is compiled.
+add_library(psph_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/unit/precompiled_headers.cpp)
+target_link_libraries(psph_test_pch PRIVATE psph_core GTest::gtest)
+target_compile_definitions(psph_test_pch PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_precompile_headers(psph_test_pch PRIVATE <gtest/gtest.h> <algorithm> <array> <cmath>
+                          <cstdint> <numeric> <random> <string> <vector> <fmt/format.h>)
+
+function(psph_test_program name)
+  target_link_libraries(${name} PRIVATE psph_core GTest::gtest)
+  target_compile_definitions(${name} PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_precompile_headers(${name} REUSE_FROM psph_test_pch)
+endfunction()
+
 # An MPI GoogleTest program from src, run as ctest entries <name>_np<N>, N each of the arguments.
 function(psph_mpi_gtest src)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/unit/mpi_test_main.cpp)
-  target_link_libraries(${name} PRIVATE psph_core GTest::gtest)
-  target_compile_definitions(${name} PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  psph_test_program(${name})
   foreach(np ${ARGN})
     add_test(NAME ${name}_np${np}
              COMMAND ${PSPH_MPIRUN} ${PSPH_MPIRUN_FLAGS} -np ${np} $<TARGET_FILE:${name}>)
@@ -33,8 +47,8 @@ foreach(src ${PSPH_UNIT_TESTS})
     psph_mpi_gtest(${src} 1 2 3 4)
   else()
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE psph_core GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${name} PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    psph_test_program(${name})
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
     # Each case takes seconds (tens under ASan): 300 s fails a hang without stalling the run.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 300)

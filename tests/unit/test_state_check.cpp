@@ -21,8 +21,8 @@ namespace {
 constexpr std::size_t n = 8;
 constexpr long step = 42;
 constexpr double time_now = 0.125;  // printed exactly by the shortest round-trip format
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Every double field 1 + i/10 (finite, positive), IDs 100 + i so that IDs differ from indices.
 Particles sound_state() {
@@ -82,7 +82,7 @@ TEST(StateCheck, EveryDoubleFieldHasItsOwnName) {
 TEST(StateCheck, NanOrInfInEachDoubleFieldIsNamed) {
   const Particles sound = sound_state();
   const auto names = particle_field_names(sound);
-  for (const double bad : {nan, inf, -inf}) {
+  for (const double bad : {kNan, kInf, -kInf}) {
     for (std::size_t k = 0; k < names.size(); ++k) {
       Particles p = sound;
       std::size_t seen = 0;
@@ -118,7 +118,7 @@ TEST(StateCheck, NonPositiveHMassEntropyEnergyAreNamed) {
 TEST(StateCheck, OnlyTheGivenParticlesAreChecked) {
   Particles p = sound_state();
   p.h[3] = -1.0;
-  p.pos[1][6] = nan;
+  p.pos[1][6] = kNan;
   EXPECT_EQ(message_of(p, {0, 1, 2, 4, 5, 7}), "");
   expect_names(message_of(p, {7, 6, 3}), 106, "pos.y");
 }
@@ -126,7 +126,7 @@ TEST(StateCheck, OnlyTheGivenParticlesAreChecked) {
 TEST(StateCheck, FirstBadParticleInIndexOrderIsReported) {
   Particles p = sound_state();
   p.mass[6] = 0.0;
-  p.vsig_max[4] = inf;
+  p.vsig_max[4] = kInf;
   expect_names(message_of(p, every(p)), 104, "vsig_max");
   expect_names(message_of(p, {7, 6, 5, 4}), 106, "mass");
 }
@@ -134,7 +134,7 @@ TEST(StateCheck, FirstBadParticleInIndexOrderIsReported) {
 TEST(StateCheck, NonFiniteIsReportedBeforeSignWithinAParticle) {
   Particles p = sound_state();
   p.h[1] = -1.0;
-  p.curl_v[1] = nan;  // later in for_each_field order than h, but non-finite comes first
+  p.curl_v[1] = kNan;  // later in for_each_field order than h, but non-finite comes first
   const std::string msg = message_of(p, every(p));
   expect_names(msg, 101, "curl_v");
 }
