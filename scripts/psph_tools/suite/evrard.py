@@ -1,6 +1,8 @@
 """Evrard (1988) adiabatic collapse of a cold gas sphere with self-gravity (ics/make_evrard.py;
-docs/evrard.md): M = R = G = 1, rho ~ 1 / r, u = 0.05, gamma = 5/3, an open box, one MPI rank
-(self-gravity does not yet import other ranks' particles), adaptive steps with the limiter.
+docs/evrard.md): M = R = G = 1, rho ~ 1 / r, u = 0.05, gamma = 5/3, an open box, adaptive steps
+with the limiter. One MPI rank with the cores as OpenMP threads (RunSpec.max_ranks), the setup
+of every Evrard figure in docs/evrard.md; gravity across ranks works as well (test_evrard_run's
+two-rank collapse). Runs beyond ci write a restart set every 15 minutes (problem.restart_params).
 
 Measures per run: the energies at every output time (every 0.1; every particle synchronised, so
 the potential is that of the current positions) from conservation.txt, checked against the
