@@ -12,18 +12,22 @@ if(psph_uid STREQUAL "0")
   list(APPEND PSPH_MPIRUN_FLAGS --allow-run-as-root)
 endif()
 
+# How every test program is compiled: psph_core, GoogleTest, the source directory.
+function(psph_test_flags name)
+  target_link_libraries(${name} PRIVATE psph_core GTest::gtest)
+  target_compile_definitions(${name} PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
 # GoogleTest and the standard headers most test programs include, precompiled once for all of
 # them (as psph_core's, src/CMakeLists.txt): a program reuses them if it was compiled with the
-# same flags, hence one definition of how a test program is compiled.
+# same flags, hence the one psph_test_flags for this target and every program.
 add_library(psph_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/unit/precompiled_headers.cpp)
-target_link_libraries(psph_test_pch PRIVATE psph_core GTest::gtest)
-target_compile_definitions(psph_test_pch PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+psph_test_flags(psph_test_pch)
 target_precompile_headers(psph_test_pch PRIVATE <gtest/gtest.h> <algorithm> <array> <cmath>
                           <cstdint> <numeric> <random> <string> <vector> <fmt/format.h>)
 
 function(psph_test_program name)
-  target_link_libraries(${name} PRIVATE psph_core GTest::gtest)
-  target_compile_definitions(${name} PRIVATE PSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  psph_test_flags(${name})
   target_precompile_headers(${name} REUSE_FROM psph_test_pch)
 endfunction()
 

@@ -169,8 +169,9 @@ std::vector<std::uint32_t> HierarchicalStepper::density_set(
   const std::vector<std::uint32_t> ghosts_active = active_ghosts(owned);
   std::vector<std::uint8_t> in_set(p.size(), 0);
   if (active.size() + ghosts_active.size() <= owned - active.size()) {
-    mark_neighbours(p, tree, active, in_set);
-    mark_neighbours(p, tree, ghosts_active, in_set);
+    std::vector<std::uint32_t> walkers(active.begin(), active.end());  // one walk per leaf
+    walkers.insert(walkers.end(), ghosts_active.begin(), ghosts_active.end());
+    mark_neighbours(p, tree, walkers, in_set);
   } else {
     std::vector<std::uint8_t> active_flag(p.size(), 0);
     for (const std::uint32_t i : active) active_flag[i] = 1;

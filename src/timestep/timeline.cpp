@@ -12,9 +12,8 @@ double Timeline::time(Tick ti) const {
 }
 
 int Timeline::bin_for(double dt) const {
-  const double tick = (t_end_ - t_begin_) / static_cast<double>(ticks);
-  if (!(dt >= tick)) return -1;
-  const double steps = dt / tick;  // >= 1
+  if (!(dt >= tick())) return -1;
+  const double steps = dt / tick();  // >= 1
   if (steps >= static_cast<double>(ticks)) return max_bin;
   // floor(log2(steps)) from the integer part, exact where the double is (steps < 2^53).
   const auto whole = static_cast<std::uint64_t>(steps);

@@ -91,6 +91,7 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
   const int lowest_own = lowest_own_bin(own);
   highest_ = range.highest;
   wakes_by_vsig_ = std::ldexp(lowest_signal_velocity(vsig), L);
+  const double tick = own.timeline.tick();
   std::vector<std::uint32_t> searched;
   for (std::size_t k = 0; k < active.size(); ++k) {
     neighbours_[k].clear();
@@ -100,14 +101,20 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
   }
   for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
     const auto k = static_cast<std::size_t>(slot_[i]);
-    int lowest = std::numeric_limits<int>::max() - L, shared = requested[k];
+    // Bins grow with the step, so the lowest bin shared is that of the shortest step shared
+    // (one bin_for per particle, not per pair); steps below a tick have no bin and are not.
+    int lowest = std::numeric_limits<int>::max() - L;
+    double shortest_shared = HUGE_VAL;
     for (std::size_t m = 0; m < n.size(); ++m) {
       const std::uint32_t j = n.index[m];
       if (j == i) continue;
       lowest = std::min(lowest, compared[j]);
-      if (own.dt[i] < 2.0 * own.dt[j])
-        if (const int b = own.bin(j); b >= 0) shared = std::min(shared, b);
+      if (own.dt[i] < 2.0 * own.dt[j] && own.dt[j] >= tick)
+        shortest_shared = std::min(shortest_shared, own.dt[j]);
     }
+    const int shared = shortest_shared == HUGE_VAL
+                           ? requested[k]
+                           : std::min(requested[k], own.timeline.bin_for(shortest_shared));
     bins[k] = std::min(shared, lowest + L);
     if (!scatter_acts(bins[k], vsig[i], L)) return;
     for (std::size_t m = 0; m < n.size(); ++m)

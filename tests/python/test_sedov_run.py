@@ -230,7 +230,8 @@ def test_energy_with_adaptive_steps_and_limiter(sedov_run, formulation, injectio
 # A^(1/gamma), docs/sedov.md; before, its A-linear kicks lost energy early and the truncation
 # made it up later, a non-monotonic series of small values). Steps are powers of two of the
 # output interval, so only a factor 2 in CourantFac halves every step.
-GLOBAL_COURANT = (0.075, 0.0375, 0.01875)  # the first three of the series: ~1750 steps in all
+# The first three of the series, from params/sedov.param's CourantFac (0.075): ~1750 steps.
+GLOBAL_COURANT = tuple(float(sedov_parameters()["CourantFac"]) / 2**k for k in range(3))
 
 
 @pytest.mark.parametrize("formulation", SCHEMES)

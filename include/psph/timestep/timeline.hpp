@@ -30,6 +30,8 @@ class Timeline {
   double duration(Tick a, Tick b) const { return time(b) - time(a); }
 
   static constexpr Tick step(int bin) { return Tick{1} << bin; }
+  // Physical length of one tick.
+  double tick() const { return (t_end_ - t_begin_) / static_cast<double>(ticks); }
   // Largest bin whose step is at most dt; -1 if dt is shorter than one tick.
   int bin_for(double dt) const;
   // Largest bin synchronised at ti (ti a multiple of its step); max_bin at ti = 0.

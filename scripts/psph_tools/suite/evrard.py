@@ -40,9 +40,9 @@ def evrard_ic_writer(particles):
 
 def evrard_params(softening, formulation, size="ci", time_max=TIME_MAX):
     """psph parameters of one run: G = 1, open box, default steps and tree accuracy."""
-    return {**restart_params(size), "TimeBegin": 0.0, "TimeMax": time_max, "TimeBetSnapshot": SNAPSHOT_INTERVAL,
-            "PeriodicBoundariesOn": 0, "SelfGravity": 1, "GravityConstantInternal": 1.0,
-            "SofteningGas": softening, "SphFormulation": formulation,
+    return {**restart_params(size), "TimeBegin": 0.0, "TimeMax": time_max,
+            "TimeBetSnapshot": SNAPSHOT_INTERVAL, "PeriodicBoundariesOn": 0, "SelfGravity": 1,
+            "GravityConstantInternal": 1.0, "SofteningGas": softening, "SphFormulation": formulation,
             "KernelType": "cubic-spline", "DesNumNgb": 32, "GammaAdiabatic": 5.0 / 3.0,
             "IndividualTimesteps": 1, "TimestepLimiter": 1}
 
