@@ -18,6 +18,7 @@
 
 #include "psph/core/error.hpp"
 #include "psph/core/particles.hpp"
+#include "psph/core/vector_clones.hpp"
 #include "psph/hydro/formulation.hpp"
 #include "psph/hydro/pair_terms.hpp"
 #include "psph/hydro/parallel_threshold.hpp"
@@ -145,6 +146,7 @@ inline void finish_velocity_terms(double h_inv4, DensitySums& s) {
 // 1992, ARA&A 30, 543, §2); the tensor V and div a likewise. One vectorised pass: candidates
 // beyond h are masked lanes (kernel at q = 0, dropped); g_m = m_j w' / r kept in `g` (scratch).
 template <class Form, class K, bool Shock>
+PSPH_VECTOR_CLONES
 DensitySums kernel_sums(const Particles& p, std::uint32_t i, const NeighbourCandidates& c,
                         double h, std::vector<double>& g) {
   const double h_inv = 1.0 / h;

@@ -15,6 +15,7 @@
 
 #include "psph/core/particles.hpp"
 #include "psph/core/vec3.hpp"
+#include "psph/core/vector_clones.hpp"
 #include "psph/hydro/formulation.hpp"
 #include "psph/hydro/pair_terms.hpp"
 #include "psph/hydro/parallel_threshold.hpp"
@@ -157,6 +158,7 @@ inline PairTerms pair_terms(const ForceInput& a, const ForceInput& b, const Vec3
 // itself included): one vectorised pass over the pairs; the pair with itself (r = 0) is a masked
 // lane.
 template <class Form, class K, bool Conduct>
+PSPH_VECTOR_CLONES
 ForceSums particle_sums(std::span<const ForceInput> in, std::uint32_t i, double alpha_u,
                         const NeighbourList& list) {
   const ForceInput& a = in[i];

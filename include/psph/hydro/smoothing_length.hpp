@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "psph/core/constants.hpp"
+#include "psph/core/vector_clones.hpp"
 #include "psph/tree/neighbour_block.hpp"
 
 namespace psph {
@@ -49,6 +50,7 @@ struct NeighbourNumber {
 // pass (the sums in SIMD lanes: the order of the additions differs from a sequential sum by
 // roundoff only); candidates beyond h are masked, their kernel evaluated at q = 0 and dropped.
 template <class K>
+PSPH_VECTOR_CLONES
 NeighbourNumber neighbour_number(const NeighbourCandidates& c, double h, double xtilde_i) {
   const double h_inv = 1.0 / h;
   const double* const r = c.r.data();

@@ -12,6 +12,7 @@
 
 #include "psph/core/box.hpp"
 #include "psph/core/vec3.hpp"
+#include "psph/core/vector_clones.hpp"
 
 namespace psph {
 
@@ -100,6 +101,7 @@ struct Separation {
 // distances are one vectorised pass (scratch b.r2), the selection a branch-free one, the copy of
 // the hits another vectorised pass.
 template <bool Wrap, class Keep>
+PSPH_VECTOR_CLONES
 void select(const NeighbourBlock& b, const Separation<Wrap>& s, Keep keep, NeighbourList& out) {
   const std::size_t n = b.size();
   if (b.r2.size() < n) b.r2.resize(n), b.hits.resize(n);
@@ -150,6 +152,7 @@ void select(const Box& box, const NeighbourBlock& b, const std::array<double, 3>
 // coordinates) absorbs the roundoff of the box centre and of the distances. The distances are
 // one vectorised pass (scratch b.r2), the copy a branch-free one.
 template <bool Symmetric>
+PSPH_VECTOR_CLONES
 void narrow_block(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& lo,
                   const std::array<double, 3>& hi, double reach, NeighbourBlock& out) {
   std::array<double, 3> c{}, half{}, L{}, wrap_at{};
