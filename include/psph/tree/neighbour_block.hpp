@@ -6,8 +6,10 @@
 // so that a hit rate of 1/3 or 1/6 costs no mispredicted branches.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "psph/core/box.hpp"
@@ -24,7 +26,8 @@ struct NeighbourBlock {
   std::vector<std::uint32_t> index;  // particle index (as the query callbacks report it)
   std::vector<double> x, y, z, h;
   mutable std::vector<double> r2;           // scratch of the scans (a block is private to one
-  mutable std::vector<std::uint32_t> hits;  // thread): squared distances, selected entries
+  mutable std::vector<std::uint32_t> hits;  // thread): squared distances, selected entries and
+  mutable std::vector<std::uint8_t> keeps;  // each entry's test (0 or 1)
 
   std::size_t size() const { return count_; }
   void clear(double new_reach, bool new_wrap) {
@@ -80,6 +83,45 @@ struct NeighbourList {
 
 namespace block_detail {
 
+// For each 8-bit mask, the positions of its set bits in increasing order (the rest 0) and their
+// count: compact_hits() moves eight entries at a time with them.
+struct CompactionTable {
+  std::array<std::array<std::uint32_t, 8>, 256> offset{};  // 8 KiB: no widening in the loop
+  std::array<std::uint8_t, 256> count{};
+};
+
+constexpr CompactionTable make_compaction_table() {
+  CompactionTable t;
+  for (unsigned mask = 0; mask < 256; ++mask)
+    for (unsigned bit = 0; bit < 8; ++bit)
+      if (mask >> bit & 1u) t.offset[mask][t.count[mask]++] = bit;
+  return t;
+}
+
+inline constexpr CompactionTable compaction_table = make_compaction_table();
+
+// Writes to hits, in order, every m < n with keeps[m] = 1, and returns how many; hits needs room
+// for n + 8 entries, keeps for n rounded up to 8 (the padding read as 0). Eight entries a step:
+// their tests packed into a mask (the low bit of each byte, gathered by one multiplication),
+// their positions from the table, written eight at once (the count, not the writes, decides
+// what is kept), so that no branch depends on a test and the writes vectorise.
+inline std::size_t compact_hits(const std::uint8_t* keeps, std::size_t n, std::uint32_t* hits) {
+  static_assert(std::endian::native == std::endian::little, "the mask reads byte m + j as bit j");
+  std::size_t k = 0;
+  for (std::size_t m = 0; m < n; m += 8) {
+    std::uint64_t bytes = 0;
+    std::memcpy(&bytes, keeps + m, 8);
+    const auto mask = static_cast<unsigned>((bytes * 0x0102040810204080ull) >> 56);
+    const std::array<std::uint32_t, 8>& offset = compaction_table.offset[mask];
+    const auto base = static_cast<std::uint32_t>(m);
+    std::array<std::uint32_t, 8> at;  // in a local first, so that no store can alias the table
+    for (int j = 0; j < 8; ++j) at[j] = base + offset[j];
+    std::memcpy(hits + k, at.data(), sizeof at);
+    k += compaction_table.count[mask];
+  }
+  return k;
+}
+
 // Minimum-image separation along one axis without branches (the arithmetic of Box::wrap), so that
 // a loop over the block vectorises; `half` is half the side L.
 inline double wrap(double d, double L, double half) {
@@ -98,26 +140,26 @@ struct Separation {
 };
 
 // Fills `out`, in block order, with every entry m with keep(m, r2_m), r2_m = |x - x_m|^2. The
-// distances are one vectorised pass (scratch b.r2), the selection a branch-free one, the copy of
-// the hits another vectorised pass.
+// distances and tests are one vectorised pass (scratch b.r2, b.keeps), the selection a
+// branch-free one (compact_hits), the copy of the hits another vectorised pass.
 template <bool Wrap, class Keep>
 PSPH_VECTOR_CLONES
 void select(const NeighbourBlock& b, const Separation<Wrap>& s, Keep keep, NeighbourList& out) {
-  const std::size_t n = b.size();
-  if (b.r2.size() < n) b.r2.resize(n), b.hits.resize(n);
+  const std::size_t n = b.size(), padded = (n + 7) / 8 * 8;
+  if (b.r2.size() < n) b.r2.resize(n);
+  if (b.hits.size() < padded + 8) b.hits.resize(padded + 8), b.keeps.resize(padded);
   double* const d2 = b.r2.data();
+  std::uint8_t* const keeps = b.keeps.data();
   const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
 #pragma omp simd
   for (std::size_t m = 0; m < n; ++m) {
     const double dx = s.along(bx[m], 0), dy = s.along(by[m], 1), dz = s.along(bz[m], 2);
     d2[m] = dx * dx + dy * dy + dz * dz;
+    keeps[m] = keep(m, d2[m]) ? 1 : 0;
   }
+  std::fill(keeps + n, keeps + padded, std::uint8_t{0});
   std::uint32_t* const hits = b.hits.data();
-  std::size_t k = 0;
-  for (std::size_t m = 0; m < n; ++m) {
-    hits[k] = static_cast<std::uint32_t>(m);
-    k += keep(m, d2[m]) ? 1 : 0;
-  }
+  const std::size_t k = compact_hits(keeps, padded, hits);
   out.resize(k);
   const std::uint32_t* const bi = b.index.data();
   std::uint32_t* const oi = out.index.data();
