@@ -51,6 +51,17 @@ struct NeighbourBlock {
     make_room(1);
     append_if(true, j, xj, yj, zj, hj);
   }
+  // Room in the scratch for a scan of every entry: distances, tests and hits (compact_hits pads
+  // to a multiple of 8 and writes 8 past the last); returns the padded length.
+  std::size_t prepare_scan() const {
+    const std::size_t padded = (count_ + 7) / 8 * 8;
+    if (r2.size() < padded) r2.resize(padded);
+    if (keeps.size() < padded) keeps.resize(padded);
+    if (hits.size() < padded + 8) hits.resize(padded + 8);
+    std::fill(keeps.begin() + static_cast<std::ptrdiff_t>(count_),
+              keeps.begin() + static_cast<std::ptrdiff_t>(padded), std::uint8_t{0});
+    return padded;
+  }
 
  private:
   std::size_t count_ = 0;
@@ -145,9 +156,7 @@ struct Separation {
 template <bool Wrap, class Keep>
 PSPH_VECTOR_CLONES
 void select(const NeighbourBlock& b, const Separation<Wrap>& s, Keep keep, NeighbourList& out) {
-  const std::size_t n = b.size(), padded = (n + 7) / 8 * 8;
-  if (b.r2.size() < n) b.r2.resize(n);
-  if (b.hits.size() < padded + 8) b.hits.resize(padded + 8), b.keeps.resize(padded);
+  const std::size_t n = b.size(), padded = b.prepare_scan();
   double* const d2 = b.r2.data();
   std::uint8_t* const keeps = b.keeps.data();
   const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
@@ -157,7 +166,6 @@ void select(const NeighbourBlock& b, const Separation<Wrap>& s, Keep keep, Neigh
     d2[m] = dx * dx + dy * dy + dz * dz;
     keeps[m] = keep(m, d2[m]) ? 1 : 0;
   }
-  std::fill(keeps + n, keeps + padded, std::uint8_t{0});
   std::uint32_t* const hits = b.hits.data();
   const std::size_t k = compact_hits(keeps, padded, hits);
   out.resize(k);
@@ -192,7 +200,9 @@ void select(const Box& box, const NeighbourBlock& b, const std::array<double, 3>
 // (Symmetric: within max(reach, h_m)). For [lo, hi] inside the box of b's leaf and reach <=
 // b.reach, `out` keeps b's guarantee for the points of [lo, hi]. The margin (about 500 ulp of the
 // coordinates) absorbs the roundoff of the box centre and of the distances. The distances are
-// one vectorised pass (scratch b.r2), the copy a branch-free one.
+// one vectorised pass (scratch b.r2), the copy a branch-free one that writes every entry
+// (append_if). Here that measured faster than compact_hits with a gather of the kept entries
+// (docs/performance.md).
 template <bool Symmetric>
 PSPH_VECTOR_CLONES
 void narrow_block(const Box& box, const NeighbourBlock& b, const std::array<double, 3>& lo,
@@ -207,7 +217,7 @@ void narrow_block(const Box& box, const NeighbourBlock& b, const std::array<doub
   }
   const double margin = 1e-13 * scale;
   const std::size_t n = b.size();
-  if (b.r2.size() < n) b.r2.resize(n), b.hits.resize(n);
+  b.prepare_scan();
   double* const d2 = b.r2.data();
   const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
 #pragma omp simd
