@@ -190,9 +190,12 @@ def steps_of(out):
     return int(np.loadtxt(out / "conservation.txt", ndmin=2)[-1, 11])
 
 
-def set_attrs(out, name="restart"):
-    """Header and Run attributes of restart.0 of the set OutputDir/name."""
-    with h5py.File(out / name / "restart.0", "r") as f:
+def set_attrs(out):
+    """Header and Run attributes of restart.0 of the set psph continues from: OutputDir/restart,
+    or OutputDir/restart.old if a SIGKILL came between the two renames that commit a set (the
+    step's line is printed before its set is committed; restart_set.cpp)."""
+    current = out / "restart"
+    with h5py.File((current if current.is_dir() else out / "restart.old") / "restart.0", "r") as f:
         return dict(f["Header"].attrs) | dict(f["Run"].attrs)
 
 
