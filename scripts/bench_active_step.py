@@ -66,17 +66,18 @@ def main(argv=None):
         everyone = run_psph(args.psph, work, "global", ic, IndividualTimesteps=0,
                             TimeMax=args.global_steps * first_dt, TimeBetSnapshot=0)
     full = [w for _, _, a, w in everyone if a == n]
+    if not full:
+        raise SystemExit("bench_active_step: no all-active step; adjust --global-steps")
+    full_wall = statistics.median(full)
     before = [(a, w) for t, _, a, w in adaptive if t < args.time_max]
     after = [(a, w) for t, _, a, w in adaptive if t > args.time_max]
     for label, steps in (("before the first synchronisation", before), ("after it", after)):
         few = [(a, w) for a, w in steps if 0.005 * n <= a <= 0.02 * n]
-        if not few or not full:
-            raise SystemExit(f"bench_active_step: {len(few)} steps with 0.5-2% active ({label}) "
-                             f"and {len(full)} all-active steps; adjust --time-max or "
-                             f"--global-steps")
+        if not few:
+            raise SystemExit(f"bench_active_step: no step with 0.5-2% active ({label}); adjust "
+                             f"--time-max")
         fraction = statistics.median(a for a, _ in few) / n
         few_wall = statistics.median(w for _, w in few)
-        full_wall = statistics.median(full)
         print(f"sedov {n} particles, 1%-active step {label}: {len(few)} steps with 0.5-2% active "
               f"(median {100 * fraction:.2f}%), median wall {1e3 * few_wall:.1f} ms; all active: "
               f"median wall {1e3 * full_wall:.1f} ms over {len(full)} steps; cost "

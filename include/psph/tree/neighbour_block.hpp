@@ -51,13 +51,13 @@ struct NeighbourBlock {
     make_room(1);
     append_if(true, j, xj, yj, zj, hj);
   }
-  // Room in the scratch for a scan of every entry: distances, tests and hits (compact_hits pads
-  // to a multiple of 8 and writes 8 past the last); returns the padded length.
-  std::size_t prepare_scan() const {
+  // Room in the scratch for a selection's scan (block_detail::select): distances of every entry,
+  // and tests and hits for their count rounded up to 8, the padding's tests 0 (compact_hits);
+  // returns the padded count.
+  std::size_t prepare_selection() const {
     const std::size_t padded = (count_ + 7) / 8 * 8;
-    if (r2.size() < padded) r2.resize(padded);
-    if (keeps.size() < padded) keeps.resize(padded);
-    if (hits.size() < padded + 8) hits.resize(padded + 8);
+    if (r2.size() < count_) r2.resize(count_);
+    if (keeps.size() < padded) keeps.resize(padded), hits.resize(padded);
     std::fill(keeps.begin() + static_cast<std::ptrdiff_t>(count_),
               keeps.begin() + static_cast<std::ptrdiff_t>(padded), std::uint8_t{0});
     return padded;
@@ -111,8 +111,9 @@ constexpr CompactionTable make_compaction_table() {
 
 inline constexpr CompactionTable compaction_table = make_compaction_table();
 
-// Writes to hits, in order, every m < n with keeps[m] = 1, and returns how many; hits needs room
-// for n + 8 entries, keeps for n rounded up to 8 (the padding read as 0). Eight entries a step:
+// Writes to hits, in order, every m < n with keeps[m] = 1, and returns how many; n is a multiple
+// of 8, and hits has room for n entries (the eight written for the entries from m on land below
+// m + 8, as at most m were kept before them). Eight entries a step:
 // their tests packed into a mask (the low bit of each byte, gathered by one multiplication),
 // their positions from the table, written eight at once (the count, not the writes, decides
 // what is kept), so that no branch depends on a test and the writes vectorise.
@@ -156,7 +157,7 @@ struct Separation {
 template <bool Wrap, class Keep>
 PSPH_VECTOR_CLONES
 void select(const NeighbourBlock& b, const Separation<Wrap>& s, Keep keep, NeighbourList& out) {
-  const std::size_t n = b.size(), padded = b.prepare_scan();
+  const std::size_t n = b.size(), padded = b.prepare_selection();
   double* const d2 = b.r2.data();
   std::uint8_t* const keeps = b.keeps.data();
   const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
@@ -217,7 +218,7 @@ void narrow_block(const Box& box, const NeighbourBlock& b, const std::array<doub
   }
   const double margin = 1e-13 * scale;
   const std::size_t n = b.size();
-  b.prepare_scan();
+  if (b.r2.size() < n) b.r2.resize(n);
   double* const d2 = b.r2.data();
   const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
 #pragma omp simd
