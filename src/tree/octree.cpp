@@ -80,6 +80,7 @@ void Octree::build(const Vec3Field& pos, std::span<const double> h, std::span<co
     throw std::invalid_argument("Octree::build: more than 2^32-1 particles on one rank");
   box_ = box;
   nodes_.clear();
+  spheres_.clear();
   cells_.clear();
   if (n == 0) {
     order_.clear();
@@ -112,6 +113,7 @@ Octree::Summary Octree::build_subtree(const BuildInput& in, std::uint32_t begin,
                                       std::uint32_t end, int level, const OctreeCell& cell) {
   const auto index = static_cast<std::uint32_t>(nodes_.size());
   nodes_.emplace_back();
+  spheres_.emplace_back();
   cells_.push_back(cell);
   const bool leaf = end - begin <= max_leaf_size_ || level == morton_bits_per_axis;
   const Summary s =
@@ -145,6 +147,10 @@ Octree::Summary Octree::summarise_leaf(const BuildInput& in, std::uint32_t begin
       s.mass_moment[a] += m * pos_[a][k];
     }
     s.h_max = std::max(s.h_max, h_[k]);
+    for (int a = 0; a < 3; ++a) {
+      s.spheres.lo[a] = std::min(s.spheres.lo[a], pos_[a][k] - h_[k]);
+      s.spheres.hi[a] = std::max(s.spheres.hi[a], pos_[a][k] + h_[k]);
+    }
     s.mass += m;
   }
   return s;
@@ -172,6 +178,7 @@ void Octree::store_summary(std::uint32_t index, const Summary& s) {
     cell.centre_of_mass[a] = s.mass > 0.0 ? s.mass_moment[a] / s.mass : node.box_centre[a];
   }
   node.h_max = s.h_max;
+  spheres_[index] = s.spheres;
   cell.mass = s.mass;
 }
 
@@ -187,17 +194,35 @@ void Octree::refresh_h(std::span<const double> h) {
     throw std::invalid_argument("Octree::refresh_h: h has a different length than the tree");
   for (std::size_t k = 0; k < order_.size(); ++k) h_[k] = h[order_[k]];
   // Children follow their parent, so a reverse sweep updates children first.
-  for (auto i = static_cast<std::uint32_t>(nodes_.size()); i-- > 0;)
-    nodes_[i].h_max = subtree_h_max(i);
+  for (auto i = static_cast<std::uint32_t>(nodes_.size()); i-- > 0;) refresh_node_h(i);
 }
 
-double Octree::subtree_h_max(std::uint32_t index) const {
-  const OctreeNode& node = nodes_[index];
-  if (node.leaf) return *std::max_element(h_.begin() + node.begin, h_.begin() + node.end);
-  double h_max = nodes_[index + 1].h_max;
-  for (std::uint32_t c = nodes_[index + 1].next; c < node.next; c = nodes_[c].next)
-    h_max = std::max(h_max, nodes_[c].h_max);
-  return h_max;
+// The largest h and the sphere box of node `index`: from its particles if a leaf, else from its
+// (already refreshed) children.
+void Octree::refresh_node_h(std::uint32_t index) {
+  OctreeNode& node = nodes_[index];
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double h_max = -inf;
+  NodeSpheres s{{inf, inf, inf}, {-inf, -inf, -inf}};
+  if (node.leaf) {
+    for (std::uint32_t k = node.begin; k < node.end; ++k) {
+      h_max = std::max(h_max, h_[k]);
+      for (int a = 0; a < 3; ++a) {
+        s.lo[a] = std::min(s.lo[a], pos_[a][k] - h_[k]);
+        s.hi[a] = std::max(s.hi[a], pos_[a][k] + h_[k]);
+      }
+    }
+  } else {
+    for (std::uint32_t c = index + 1; c < node.next; c = nodes_[c].next) {
+      h_max = std::max(h_max, nodes_[c].h_max);
+      for (int a = 0; a < 3; ++a) {
+        s.lo[a] = std::min(s.lo[a], spheres_[c].lo[a]);
+        s.hi[a] = std::max(s.hi[a], spheres_[c].hi[a]);
+      }
+    }
+  }
+  node.h_max = h_max;
+  spheres_[index] = s;
 }
 
 // Walks with minimum images only if the target box widened by the largest reach of the search
@@ -228,8 +253,10 @@ void Octree::gather_near(std::uint32_t node, double reach, NeighbourBlock& out) 
 }
 
 // The stackless walk of walk() with the target box for the query point: a node is opened unless
-// its box lies at or beyond the limit from the target box, a particle kept if it lies within it;
-// with `images` at its image nearest the target box centre.
+// its box lies at or beyond the limit from the target box (Symmetric: or, though within h_max
+// of it, the bounding box of its support spheres misses it: spheres_miss), a particle kept if it
+// lies within its limit; with `images` at its image nearest the target box centre. The spheres
+// only skip nodes without a particle to keep, so the block is the same as without them.
 template <bool Wrap, bool Symmetric>
 void Octree::gather_walk(const OctreeNode& target, double reach, double margin, bool images,
                          NeighbourBlock& out) const {
@@ -241,9 +268,11 @@ void Octree::gather_walk(const OctreeNode& target, double reach, double margin, 
   };
   traverse(
       [&](const OctreeNode& node) {
-        const double node_limit = limit(node.h_max);
-        return box_distance2<Wrap>(node, target.box_centre, target.box_half, margin) >=
-               node_limit * node_limit;
+        const double d2 = box_distance2<Wrap>(node, target.box_centre, target.box_half, margin);
+        if (d2 < reach * reach) return false;
+        if (!Symmetric || d2 >= node.h_max * node.h_max) return true;
+        const auto index = static_cast<std::uint32_t>(&node - nodes_.data());
+        return spheres_miss<Wrap>(index, target.box_centre, target.box_half, margin);
       },
       [&](const OctreeNode& node) {
         out.make_room(node.end - node.begin);

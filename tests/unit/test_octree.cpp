@@ -245,9 +245,7 @@ TEST_P(OctreeCase, WithinQueryMatchesBruteForceAtRandomPoints) {
 // The leaf-chunk blocks of the neighbour loops (leaf_groups.hpp): each particle's scan of its
 // chunk's block finds the brute-force neighbours, with the same separations, for the gather radius
 // h_i and for the symmetric search. Every particle is in `which`, grouped by its leaf.
-TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbour) {
-  const ParticleSet s = make_set(GetParam());
-  const Octree tree = build_tree(s, GetParam().leaf_size);
+void expect_leaf_chunk_blocks_match(const Octree& tree, const ParticleSet& s) {
   std::vector<std::uint32_t> all(s.size());
   std::iota(all.begin(), all.end(), 0u);
   const LeafGroups groups = group_by_leaf(tree, all);
@@ -275,9 +273,14 @@ TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbour) {
                                               "symmetric, particle " + std::to_string(i));
                                 }
                               });
-    if (HasFatalFailure()) return;
+    if (::testing::Test::HasFatalFailure()) return;
   }
   EXPECT_GT(total, 10 * s.size());  // not vacuous: tens of neighbours per particle
+}
+
+TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbour) {
+  const ParticleSet s = make_set(GetParam());
+  expect_leaf_chunk_blocks_match(build_tree(s, GetParam().leaf_size), s);
 }
 
 TEST_P(OctreeCase, OrderIsAPermutation) {
@@ -361,6 +364,16 @@ void expect_node_summarises_particles(const Octree& tree, const ParticleSet& s, 
   }
   EXPECT_NEAR(cell.mass, mass, kSumTolerance * mass);
   EXPECT_EQ(node.h_max, h_max);
+  // The support spheres' box: the same roundings (x - h, x + h) as the tree's, so exact.
+  for (int a = 0; a < 3; ++a) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::uint32_t k = node.begin; k < node.end; ++k) {
+      lo = std::min(lo, s.pos[a][order[k]] - s.h[order[k]]);
+      hi = std::max(hi, s.pos[a][order[k]] + s.h[order[k]]);
+    }
+    EXPECT_EQ(tree.spheres()[i].lo[a], lo);
+    EXPECT_EQ(tree.spheres()[i].hi[a], hi);
+  }
 }
 
 void expect_nodes_consistent(const Octree& tree, const ParticleSet& s) {
@@ -386,6 +399,25 @@ TEST_P(OctreeCase, RefreshHUpdatesSymmetricSearch) {
   tree.refresh_h(s.h);
   expect_nodes_consistent(tree, s);
   expect_queries_match(tree, s);
+}
+
+// A steep gradient of h across the set (from 0.2 h0 at one corner of the box to 2.4 h0 < L_y / 2
+// at the opposite one, as in a collapsing cloud whose outskirts have the largest h): most nodes near
+// small-h targets hold a large h_max on their far side, the case where the symmetric gathers
+// skip nodes by their support spheres (NodeSpheres). The blocks must still hold every neighbour.
+TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbourUnderAnHGradient) {
+  ParticleSet s = make_set(GetParam());
+  Octree tree = build_tree(s, GetParam().leaf_size);
+  const double lo[3] = {s.box.periodic ? 0.0 : kOpenOrigin[0], s.box.periodic ? 0.0 : kOpenOrigin[1],
+                        s.box.periodic ? 0.0 : kOpenOrigin[2]};
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double f = 0.0;
+    for (int a = 0; a < 3; ++a) f += (s.pos[a][i] - lo[a]) / kSide[a] / 3.0;
+    s.h[i] = kH0 * (0.2 + 2.2 * f * f);
+  }
+  tree.refresh_h(s.h);
+  expect_nodes_consistent(tree, s);
+  expect_leaf_chunk_blocks_match(tree, s);
 }
 
 // The driver permutes the particle arrays into tree order; after relabelling, indices refer to

@@ -72,6 +72,7 @@ class Octree {
   // Depth-first node order, root at 0 (empty for an empty tree); cells()[i] belongs to nodes()[i].
   std::span<const OctreeNode> nodes() const { return nodes_; }
   std::span<const OctreeCell> cells() const { return cells_; }
+  std::span<const NodeSpheres> spheres() const { return spheres_; }
 
  private:
   struct Summary;  // bounding box and moments of a subtree, returned while building
@@ -84,7 +85,10 @@ class Octree {
   void store_node(std::uint32_t index, const Summary& s, std::uint32_t begin, std::uint32_t end,
                   bool leaf);
   void store_summary(std::uint32_t index, const Summary& s);
-  double subtree_h_max(std::uint32_t index) const;
+  void refresh_node_h(std::uint32_t index);
+  template <bool Wrap>
+  bool spheres_miss(std::uint32_t index, const std::array<double, 3>& centre,
+                    const std::array<double, 3>& half, double margin) const;
 
   template <bool Wrap>
   double separation(double d, int axis) const;
@@ -113,6 +117,7 @@ class Octree {
   std::vector<double> h_;             // h in tree order
   std::vector<std::uint32_t> leaf_of_;  // particle index -> its leaf node
   std::vector<OctreeNode> nodes_;
+  std::vector<NodeSpheres> spheres_;  // same index as nodes_, read only by symmetric gathers
   std::vector<OctreeCell> cells_;
   double coordinate_scale_ = 0.0;  // largest |coordinate| or box side, sets the roundoff margin
 };
@@ -152,6 +157,22 @@ inline double Octree::box_distance2(const OctreeNode& node, const std::array<dou
     d2 += e * e;
   }
   return d2;
+}
+
+// True if on some axis the support spheres of node `index` (NodeSpheres) lie beyond the box
+// centre +- half by more than the roundoff of both boxes: then no particle j of the node has
+// the box within h_j. The slack covers the margin of box_distance2 and the rounding of x +- h.
+template <bool Wrap>
+inline bool Octree::spheres_miss(std::uint32_t index, const std::array<double, 3>& centre,
+                                 const std::array<double, 3>& half, double margin) const {
+  const NodeSpheres& s = spheres_[index];
+  bool miss = false;
+  for (int a = 0; a < 3; ++a) {
+    const double c = 0.5 * (s.lo[a] + s.hi[a]), w = 0.5 * (s.hi[a] - s.lo[a]);
+    const double slack = 2.0 * margin + 4e-16 * (std::abs(s.lo[a]) + std::abs(s.hi[a]));
+    miss |= std::abs(separation<Wrap>(centre[a] - c, a)) - half[a] - w > slack;
+  }
+  return miss;
 }
 
 // Stackless depth-first traversal: the subtree of a node for which prune(node) holds is skipped,

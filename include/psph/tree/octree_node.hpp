@@ -16,6 +16,13 @@ struct OctreeNode {
   bool leaf;
 };
 
+// The bounding box of a node's support spheres, x_k +- h_k per axis over its particles k. A
+// symmetric search may skip a node whose h_max reaches the target but whose spheres all miss it
+// (in a steep density gradient the largest h of a node belongs to its far side).
+struct NodeSpheres {
+  std::array<double, 3> lo, hi;
+};
+
 // Geometry of the cubic cell and mass moments (for Barnes-Hut gravity), same index as the node.
 struct OctreeCell {
   std::array<double, 3> centre;
