@@ -17,7 +17,7 @@ from conftest import ROOT, psph_binary
 from psph_tools.suite import cli
 from psph_tools.suite.progress import ProgressBar, format_seconds, parse_step
 from psph_tools.suite.report import json_safe, write_index, write_metrics
-from psph_tools.suite.runner import LEGS_WALL, mpirun_command, prepare, run, run_state
+from psph_tools.suite.runner import LEGS_WALL, mpirun_command, prepare, run, run_state, run_summary
 from test_restart import kill_all, wait_for_step
 
 
@@ -26,6 +26,23 @@ def test_parse_step_reads_psph_step_lines():
     assert parse_step(line) == (12, 0.012345)
     assert parse_step("psph 0.1.0: 2304 particles from ic.hdf5, 2 ranks\n") is None
     assert parse_step("run summary: steps 72, particle updates 165888\n") is None
+
+
+def test_run_summary_adds_the_legs_of_a_resumed_run(tmp_path):
+    # Each leg (here stopped by a signal after step 20, then continued to step 72) prints a
+    # summary of its own steps; the run's cost is their sum, its steps the last step's number.
+    log = tmp_path / "psph.log"
+    assert run_summary(_write(log, "")) == (None, None, None)
+    _write(log, "step     20  t 2e-02  dt 1e-03  active 100  wall 0.020 s\n"
+                "run summary: steps 20, particle updates 2000, wall 1.5 s, updates per second 1.3e+03\n"
+                "step     72  t 7e-02  dt 1e-03  active 100  wall 0.020 s\n"
+                "run summary: steps 52, particle updates 5200, wall 4.0 s, updates per second 1.3e+03\n")
+    assert run_summary(log) == (72, 7200, 5.5)
+
+
+def _write(path, text):
+    path.write_text(text)
+    return path
 
 
 class FakeClock:

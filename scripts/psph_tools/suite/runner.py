@@ -103,8 +103,12 @@ def _error_text(path, status):
 
 
 def run_summary(log_path):
-    """(steps, particle updates, psph's own wall seconds) from the run summary line of psph.log."""
-    match = SUMMARY.search(log_path.read_text(errors="replace"))
-    if match is None:
+    """(steps, particle updates, psph's own wall seconds) of the whole run from psph.log: the sum
+    over its legs' run summary lines (a resumed run appends one per leg, each counting its own
+    steps). A leg ended by SIGKILL prints none: its steps are missing here (its time is in the
+    suite's wall_seconds, which every leg adds to)."""
+    legs = list(SUMMARY.finditer(log_path.read_text(errors="replace")))
+    if not legs:
         return None, None, None
-    return int(match.group(1)), int(match.group(2)), float(match.group(3))
+    return (sum(int(m.group(1)) for m in legs), sum(int(m.group(2)) for m in legs),
+            sum(float(m.group(3)) for m in legs))
