@@ -17,8 +17,8 @@ struct OctreeNode {
 };
 
 // The bounding box of a node's support spheres, x_k +- h_k per axis over its particles k. A
-// symmetric search may skip a node whose h_max reaches the target but whose spheres all miss it
-// (in a steep density gradient the largest h of a node belongs to its far side).
+// symmetric search may skip a node whose h_max reaches the target when this box misses it (in a
+// steep density gradient the largest h of a node belongs to its far side).
 struct NodeSpheres {
   std::array<double, 3> lo, hi;
 };
