@@ -147,10 +147,7 @@ Octree::Summary Octree::summarise_leaf(const BuildInput& in, std::uint32_t begin
       s.mass_moment[a] += m * pos_[a][k];
     }
     s.h_max = std::max(s.h_max, h_[k]);
-    for (int a = 0; a < 3; ++a) {
-      s.spheres.lo[a] = std::min(s.spheres.lo[a], pos_[a][k] - h_[k]);
-      s.spheres.hi[a] = std::max(s.spheres.hi[a], pos_[a][k] + h_[k]);
-    }
+    s.spheres.add_sphere(pos_[0][k], pos_[1][k], pos_[2][k], h_[k]);
     s.mass += m;
   }
   return s;
@@ -201,24 +198,17 @@ void Octree::refresh_h(std::span<const double> h) {
 // (already refreshed) children.
 void Octree::refresh_node_h(std::uint32_t index) {
   OctreeNode& node = nodes_[index];
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  double h_max = -inf;
-  NodeSpheres s{{inf, inf, inf}, {-inf, -inf, -inf}};
+  double h_max = -std::numeric_limits<double>::infinity();
+  NodeSpheres s = NodeSpheres::empty();
   if (node.leaf) {
     for (std::uint32_t k = node.begin; k < node.end; ++k) {
       h_max = std::max(h_max, h_[k]);
-      for (int a = 0; a < 3; ++a) {
-        s.lo[a] = std::min(s.lo[a], pos_[a][k] - h_[k]);
-        s.hi[a] = std::max(s.hi[a], pos_[a][k] + h_[k]);
-      }
+      s.add_sphere(pos_[0][k], pos_[1][k], pos_[2][k], h_[k]);
     }
   } else {
     for (std::uint32_t c = index + 1; c < node.next; c = nodes_[c].next) {
       h_max = std::max(h_max, nodes_[c].h_max);
-      for (int a = 0; a < 3; ++a) {
-        s.lo[a] = std::min(s.lo[a], spheres_[c].lo[a]);
-        s.hi[a] = std::max(s.hi[a], spheres_[c].hi[a]);
-      }
+      s.add(spheres_[c]);
     }
   }
   node.h_max = h_max;

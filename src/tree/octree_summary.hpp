@@ -20,18 +20,16 @@ struct Octree::Summary {
 
   static Summary empty() {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    return {{inf, inf, inf}, {-inf, -inf, -inf}, -inf, {{inf, inf, inf}, {-inf, -inf, -inf}},
-            0.0, {0.0, 0.0, 0.0}};
+    return {{inf, inf, inf}, {-inf, -inf, -inf}, -inf, NodeSpheres::empty(), 0.0, {0.0, 0.0, 0.0}};
   }
   void add(const Summary& o) {
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], o.lo[a]);
       hi[a] = std::max(hi[a], o.hi[a]);
-      spheres.lo[a] = std::min(spheres.lo[a], o.spheres.lo[a]);
-      spheres.hi[a] = std::max(spheres.hi[a], o.spheres.hi[a]);
       mass_moment[a] += o.mass_moment[a];
     }
     h_max = std::max(h_max, o.h_max);
+    spheres.add(o.spheres);
     mass += o.mass;
   }
 };

@@ -408,8 +408,7 @@ TEST_P(OctreeCase, RefreshHUpdatesSymmetricSearch) {
 TEST_P(OctreeCase, LeafChunkBlocksHoldEveryNeighbourUnderAnHGradient) {
   ParticleSet s = make_set(GetParam());
   Octree tree = build_tree(s, GetParam().leaf_size);
-  const double lo[3] = {s.box.periodic ? 0.0 : kOpenOrigin[0], s.box.periodic ? 0.0 : kOpenOrigin[1],
-                        s.box.periodic ? 0.0 : kOpenOrigin[2]};
+  const std::array<double, 3> lo = s.box.periodic ? std::array<double, 3>{} : kOpenOrigin;
   for (std::size_t i = 0; i < s.size(); ++i) {
     double f = 0.0;
     for (int a = 0; a < 3; ++a) f += (s.pos[a][i] - lo[a]) / kSide[a] / 3.0;

@@ -1,8 +1,10 @@
 #pragma once
 // Octree nodes, stored in depth-first (pre-)order with the root at index 0. A node's children
 // follow it directly; `next` skips its whole subtree, which makes walks stackless.
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 
 namespace psph {
 
@@ -21,6 +23,18 @@ struct OctreeNode {
 // steep density gradient the largest h of a node belongs to its far side).
 struct NodeSpheres {
   std::array<double, 3> lo, hi;
+
+  static NodeSpheres empty() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {{inf, inf, inf}, {-inf, -inf, -inf}};
+  }
+  void add_sphere(double x, double y, double z, double h) {
+    const std::array<double, 3> c{x, y, z};
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a] - h), hi[a] = std::max(hi[a], c[a] + h);
+  }
+  void add(const NodeSpheres& o) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], o.lo[a]), hi[a] = std::max(hi[a], o.hi[a]);
+  }
 };
 
 // Geometry of the cubic cell and mass moments (for Barnes-Hut gravity), same index as the node.
