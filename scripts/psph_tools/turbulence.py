@@ -115,6 +115,24 @@ def flatness(k, e, mask):
     return float(np.max(c) / np.min(c)) if c.size >= 2 else float("nan")
 
 
+def flat_range(k, e, k_min, k_max, tolerance=1.5):
+    """The widest run of consecutive shells with k_min <= k <= k_max over which E(k) k^(5/3)
+    stays within a factor `tolerance` (max / min): (k_first, k_last), widest by
+    k_last / k_first; None if no two shells qualify. What "a Kolmogorov range visible" means
+    without presetting its ends."""
+    idx = np.flatnonzero((k >= k_min) & (k <= k_max) & (k > 0))
+    c = compensated(k[idx], e[idx])
+    best = None
+    for a in range(idx.size):
+        for b in range(a + 1, idx.size):
+            window = c[a:b + 1]
+            if np.max(window) > tolerance * np.min(window):
+                break
+            if best is None or k[idx[b]] / k[idx[a]] > best[1] / best[0]:
+                best = (float(k[idx[a]]), float(k[idx[b]]))
+    return best
+
+
 def relative_difference(a, b, mask):
     """Largest |a - b| / b over the masked shells (nan if none)."""
     return float(np.max(np.abs(a[mask] - b[mask]) / b[mask])) if np.any(mask) else float("nan")

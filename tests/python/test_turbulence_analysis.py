@@ -75,3 +75,21 @@ def test_energy_closure_is_the_largest_residual_over_the_injected_energy():
     # only the rows at the given (synchronisation) times: t = 0, 0.2, 1 (sin(0.2 pi) = 0.588)
     assert turbulence.energy_closure(log, [0.0, 0.2, 1.0]) == pytest.approx(
         1e-3 * np.sin(0.2 * np.pi) / 2.0, rel=1e-12)
+
+
+def test_flat_range_is_the_widest_run_within_the_tolerance():
+    k = 2 * np.pi * np.arange(0, 40, dtype=float)
+    e = np.zeros_like(k)
+    e[1:] = k[1:] ** (-5.0 / 3.0)
+    # Compensated: 1 on shells 4 ... 15, 1.4 on 16 ... 20 (still within 1.5 of 1), 3 beyond.
+    e[16:21] *= 1.4
+    e[21:] *= 3.0
+    lo, hi = 2 * np.pi * 4, 2 * np.pi * 30
+    assert turbulence.flat_range(k, e, lo, hi) == (k[4], k[20])
+    # Shells 1 ... 3 (driving band) are excluded even though they are flat.
+    assert turbulence.flat_range(k, e, lo, hi, tolerance=1.3) == (k[4], k[15])
+    # A steep ramp (x 10 over shells 4 ... 20) leaves the level 3 of shells 21 ... 30 widest,
+    # and the shells above k_max (31 ... 39, a noise plateau) do not count.
+    e[4:21] = k[4:21] ** (-5.0 / 3.0) * np.linspace(1.0, 10.0, 17)
+    assert turbulence.flat_range(k, e, lo, hi) == (k[21], k[30])
+    assert turbulence.flat_range(k[:3], e[:3], lo, hi) is None
