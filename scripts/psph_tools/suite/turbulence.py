@@ -3,8 +3,10 @@ params/turbulence.param, identical driving (seed) for density-entropy and pressu
 Measures per run: the rms Mach number at every snapshot and its mean over the steady window
 (t >= TimeMax / 2), the driving power eps (slope of E_in), the closure of the energy
 bookkeeping (E_tot - E_in + E_out against E_in), the time-averaged spectra, the
-flatness of E(k) k^(5/3) over the inertial range (above the driving, below 4 mean h), and the
-two formulations' largest relative difference there. Figures: turbulence_fig9.png (E(k) k^(5/3),
+flatness of E(k) k^(5/3) over the inertial range (above the driving, below 4 mean h), the
+widest k range between the driving and the kernel-scale noise (2 mean h) where E(k) k^(5/3)
+is flat within a factor 1.5, and the
+two formulations' largest relative difference over the inertial range. Figures: turbulence_fig9.png (E(k) k^(5/3),
 the Kolmogorov level C_K eps^(2/3), mean h dotted), turbulence_mach.png (Mach history)."""
 
 import numpy as np
@@ -21,7 +23,7 @@ from psph_tools.suite.runner import run_summary
 PARAM_FILE = paths.ROOT / "params" / "turbulence.param"
 FIGURE, MACH_FIGURE = "turbulence_fig9.png", "turbulence_mach.png"
 # Size: particles per side, TimeMax, spectrum grid (>= 2 L / h: docs/turbulence.md).
-SIZES = {"ci": (16, 1.5, 16), "small": (64, 25.0, 64), "paper": (128, 25.0, 128)}
+SIZES = {"ci": (16, 1.5, 16), "small": (64, 10.0, 64), "paper": (128, 25.0, 128)}
 
 
 def turbulence_ic_writer(n, sound_speed, num_ngb):
@@ -49,20 +51,39 @@ def run_metrics(result):
     log = turbulence.run_conservation(result.output)
     eps, eps_err = turbulence.injection_rate(log, t_steady, total_mass)
     inertial = turbulence.inertial_range(mean, float(params["TurbDriveKMax"]))
+    level = turbulence.kolmogorov_level(eps) if eps > 0 else None
     steps, updates, psph_wall = run_summary(result.directory / "psph.log")
     metrics = {"times": times, "mach": mach, "mach_steady": float(np.mean(steady)),
                "t_steady": t_steady, "spectra_in_window": len(window),
                "injection_rate": eps, "injection_rate_stderr": eps_err,
                "energy_in": float(log["E_in"][-1]), "energy_out": float(log["E_out"][-1]),
                "energy_closure": turbulence.energy_closure(log, times),
-               "kolmogorov_level": turbulence.kolmogorov_level(eps) if eps > 0 else None,
+               "kolmogorov_level": level,
                "mean_h": mean.mean_h, "k": mean.k.tolist(), "E_volume": mean.volume.tolist(),
                "E_mass": mean.mass.tolist(),
                "inertial_k": [float(k) for k in mean.k[inertial]],
                "compensated_flatness": turbulence.flatness(mean.k, mean.volume, inertial),
+               "flat_range": flat_range(mean, float(params["TurbDriveKMax"]), level),
                "wall_seconds": result.wall_seconds, "psph_wall_seconds": psph_wall,
                "steps": steps, "particle_updates": updates}
     return metrics, mean
+
+
+def flat_range(spectra, k_drive_max, kolmogorov_level):
+    """The widest k range between the driving band and the kernel-scale noise (whose rise the
+    paper sees at ~2 h: k < 2 pi / (2 mean h)) over which E(k) k^(5/3) stays within a factor
+    1.5 (the issue's "Kolmogorov range visible"): its ends, their ratio, and the mean of
+    E(k) k^(5/3) there over the Kolmogorov level (1 for an inertial range; well below 1 where
+    dissipation and noise cross). None if no two shells qualify."""
+    found = turbulence.flat_range(spectra.k, spectra.volume,
+                                  2.0 * np.pi * (k_drive_max + 1.0) / spectra.box,
+                                  2.0 * np.pi / (2.0 * spectra.mean_h))
+    if found is None:
+        return None
+    shells = (spectra.k >= found[0]) & (spectra.k <= found[1])
+    level = float(np.mean(turbulence.compensated(spectra.k[shells], spectra.volume[shells])))
+    return {"k_first": found[0], "k_last": found[1], "k_ratio": found[1] / found[0],
+            "level_over_kolmogorov": level / kolmogorov_level if kolmogorov_level else None}
 
 
 def formulation_difference(spectra, params):
