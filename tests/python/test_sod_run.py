@@ -22,7 +22,9 @@ Known shortfall (strict xfail, so a fix shows up as a failure to remove the mark
 both schemes, 0.0165 and 0.0176 (0.0166 and 0.0177 at CourantFac 0.05, twice the steps; 0.0167 and
 0.0179 at 0.05 while Cullen-Dehnen also put the Balsara factor
 on each pair; params/sod.param). Per region the v_x error is the rarefaction fan (~0.008: the fan evolves as if it
-had started 0.005 late, head ahead and interior slow by ~0.1 h) and the shock (~0.0055, nearly all
+had started 0.005 late, head ahead and interior slow by ~0.1 h; 0.0002 of it is the initial entropy
+at the contact, launched by the first steps: from the peer's conversion of u the fan is the
+peer's, docs/sod.md) and the shock (~0.0055, nearly all
 the bias any smeared shock has: u* times the mass it spreads ahead of the exact front), and
 neither is reduced by the viscosity scheme, its parameters, the timestep or conduction (swept at
 this resolution on a 2 x 0.25 x 0.25 tube that reproduces these numbers to five digits; the one
