@@ -99,12 +99,16 @@ def energy_closure(log, times=None):
     return float(np.max(np.abs(residual)) / log["E_in"][-1])
 
 
+def inertial_bounds(spectra, k_drive_max, h_factor=4.0):
+    """(lo, hi) of the inertial range: above the driving (k >= 2 pi (k_drive_max + 1) / L) and
+    below the dissipation the paper sees at ~4 h (k <= 2 pi / (h_factor h))."""
+    return (2.0 * np.pi * (k_drive_max + 1.0) / spectra.box,
+            2.0 * np.pi / (h_factor * spectra.mean_h))
+
+
 def inertial_range(spectra, k_drive_max, h_factor=4.0):
-    """Wavenumbers of the inertial range: above the driving (k > 2 pi (k_drive_max + 1) / L) and
-    below the dissipation the paper sees at ~4 h (k < 2 pi / (h_factor h)). Empty if the
-    resolution leaves none."""
-    lo = 2.0 * np.pi * (k_drive_max + 1.0) / spectra.box
-    hi = 2.0 * np.pi / (h_factor * spectra.mean_h)
+    """Mask of the shells within inertial_bounds. Empty if the resolution leaves none."""
+    lo, hi = inertial_bounds(spectra, k_drive_max, h_factor)
     return (spectra.k >= lo) & (spectra.k <= hi) & (spectra.k > 0)
 
 

@@ -5,9 +5,9 @@ Measures per run: the rms Mach number at every snapshot and its mean over the st
 bookkeeping (E_tot - E_in + E_out against E_in), the time-averaged spectra, the
 flatness of E(k) k^(5/3) over the inertial range (above the driving, below 4 mean h), the
 widest k range between the driving and the kernel-scale noise (2 mean h) where E(k) k^(5/3)
-is flat within a factor 1.5, and the
-two formulations' largest relative difference over the inertial range. Figures: turbulence_fig9.png (E(k) k^(5/3),
-the Kolmogorov level C_K eps^(2/3), mean h dotted), turbulence_mach.png (Mach history)."""
+is flat within a factor 1.5, and the two formulations' largest relative difference over the
+inertial range. Figures: turbulence_fig9.png (E(k) k^(5/3), the Kolmogorov level
+C_K eps^(2/3), mean h dotted), turbulence_mach.png (Mach history)."""
 
 import numpy as np
 
@@ -76,8 +76,7 @@ def flat_range(spectra, k_drive_max, kolmogorov_level):
     E(k) k^(5/3) there over the Kolmogorov level (1 for an inertial range; well below 1 where
     dissipation and noise cross). None if no two shells qualify."""
     found = turbulence.flat_range(spectra.k, spectra.volume,
-                                  2.0 * np.pi * (k_drive_max + 1.0) / spectra.box,
-                                  2.0 * np.pi / (2.0 * spectra.mean_h))
+                                  *turbulence.inertial_bounds(spectra, k_drive_max, h_factor=2.0))
     if found is None:
         return None
     shells = (spectra.k >= found[0]) & (spectra.k <= found[1])
