@@ -38,7 +38,7 @@ struct alignas(64) ForceInput {
   double pressure, rho, c;  // rho: kernel mass density (viscosity, Morris 1996)
   double alpha, balsara;    // viscosity coefficient, Balsara factor (1 with the switch off)
   double g;                 // heating weight (Formulation::heating_weight; 0 if none)
-  double u;                 // specific internal energy P dV / ((gamma - 1) m) (conduction)
+  double u;                 // specific internal energy P dV / ((gamma - 1) m) (conduction; else 0)
 };
 
 // Sums over the neighbours of one particle.
@@ -67,7 +67,9 @@ ForceInput force_input(const Particles& p, std::uint32_t i, const HydroConfig& c
       .alpha = v.scheme == ViscosityScheme::constant ? v.alpha : p.alpha[i],
       .balsara = pair_shear_limiter(v, p.div_v[i], p.curl_v[i], p.sound_speed[i], p.h[i]),
       .g = Form::heating_weight(x, p.y[i], p.gradh[i], gas.gamma),
-      .u = Form::internal_energy(gas, p.pressure[i], p.mass[i], x, p.y[i])};
+      .u = cfg.conduction.scheme == ConductionScheme::price08  // read only by conduction
+               ? Form::internal_energy(gas, p.pressure[i], p.mass[i], x, p.y[i])
+               : 0.0};
 }
 
 // The inputs of the particles the pair terms read. With many particles active every input is
