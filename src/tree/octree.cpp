@@ -246,8 +246,10 @@ void Octree::gather_near(std::uint32_t node, double reach, NeighbourBlock& out) 
 namespace {
 
 // The squared distances from the box centre +- half to the n points (px, py, pz), each axis
-// less the margin and clamped at 0 (Wrap: minimum image): the arithmetic of
-// Octree::box_distance2 for a point node, so bitwise its values, in one vectorised pass.
+// less the margin and clamped at 0 (Wrap: minimum image), in one vectorised pass: the arithmetic
+// of Octree::box_distance2 for a point node. The wide copy may fuse a multiply-add, which moves a
+// value by an ulp, far less than the margin: a point so decided lies beyond the limit from every
+// point of the box, where no selection from the block keeps it.
 template <bool Wrap>
 PSPH_VECTOR_CLONES
 void point_box_distances2(const double* px, const double* py, const double* pz, std::size_t n,
