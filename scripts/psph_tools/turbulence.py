@@ -128,9 +128,10 @@ def flat_range(k, e, k_min, k_max, tolerance=1.5):
     c = compensated(k[idx], e[idx])
     best = None
     for a in range(idx.size):
+        low = high = c[a]
         for b in range(a + 1, idx.size):
-            window = c[a:b + 1]
-            if np.max(window) > tolerance * np.min(window):
+            low, high = min(low, c[b]), max(high, c[b])
+            if high > tolerance * low:
                 break
             if best is None or k[idx[b]] / k[idx[a]] > best[1] / best[0]:
                 best = (float(k[idx[a]]), float(k[idx[b]]))

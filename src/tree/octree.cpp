@@ -1,12 +1,12 @@
 #include "psph/tree/octree.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <utility>
 
-#include "psph/core/vector_clones.hpp"
 #include "psph/tree/morton_key.hpp"
 #include "octree_summary.hpp"
 
@@ -243,46 +243,20 @@ void Octree::gather_near(std::uint32_t node, double reach, NeighbourBlock& out) 
     gather_walk<false, Symmetric>(target, reach, margin, false, out);
 }
 
-namespace {
-
-// The squared distances from the box centre +- half to the n points (px, py, pz), each axis
-// less the margin and clamped at 0 (Wrap: minimum image), in one vectorised pass: the arithmetic
-// of Octree::box_distance2 for a point node. The wide copy may fuse a multiply-add, which moves a
-// value by an ulp, far less than the margin: a point so decided lies beyond the limit from every
-// point of the box, where no selection from the block keeps it.
-template <bool Wrap>
-PSPH_VECTOR_CLONES
-void point_box_distances2(const double* px, const double* py, const double* pz, std::size_t n,
-                          const std::array<double, 3>& centre, const std::array<double, 3>& half,
-                          double margin, const std::array<double, 3>& L, double* d2) {
-  const std::array<double, 3> c = centre, w = half, side = L;  // locals: d2 cannot alias them
-  const std::array<double, 3> wrap_at{0.5 * side[0], 0.5 * side[1], 0.5 * side[2]};
-#pragma omp simd
-  for (std::size_t k = 0; k < n; ++k) {
-    const double x[3] = {px[k], py[k], pz[k]};
-    double sum = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      const double s = c[a] - x[a];
-      const double sep = Wrap ? block_detail::wrap(s, side[a], wrap_at[a]) : s;
-      const double e = std::max(std::abs(sep) - w[a] - margin, 0.0);
-      sum += e * e;
-    }
-    d2[k] = sum;
-  }
-}
-
-}  // namespace
-
 // The stackless walk of walk() with the target box for the query point: a node is opened unless
 // its box lies at or beyond the limit from the target box (Symmetric: or, though within h_max
 // of it, the bounding box of its support spheres misses it: spheres_miss), a particle kept if it
 // lies within its limit; with `images` at its image nearest the target box centre. The spheres
 // only skip nodes without a particle to keep, so the block is the same as without them. A leaf's
-// distances are one vectorised pass (scratch out.r2), its appends a branch-free one.
+// distances are one vectorised pass (block_detail::box_distances2, scratch out.r2), its appends a
+// branch-free one.
 template <bool Wrap, bool Symmetric>
 void Octree::gather_walk(const OctreeNode& target, double reach, double margin, bool images,
                          NeighbourBlock& out) const {
   const auto limit = [reach](double h) { return Symmetric ? std::max(reach, h) : reach; };
+  std::array<double, 3> wrap_at{HUGE_VAL, HUGE_VAL, HUGE_VAL};  // as box_distance2<Wrap>
+  if constexpr (Wrap)
+    for (int a = 0; a < 3; ++a) wrap_at[a] = 0.5 * box_.size[a];
   const auto image = [&](double x, int a) {
     const double d = x - target.box_centre[a], L = box_.size[a];
     return !images ? x : (d > 0.5 * L ? x - L : (d < -0.5 * L ? x + L : x));
@@ -299,8 +273,8 @@ void Octree::gather_walk(const OctreeNode& target, double reach, double margin, 
         const std::uint32_t b = node.begin, n = node.end - node.begin;
         if (out.r2.size() < n) out.r2.resize(n);
         double* const dist2 = out.r2.data();
-        point_box_distances2<Wrap>(&pos_[0][b], &pos_[1][b], &pos_[2][b], n, target.box_centre,
-                                   target.box_half, margin, box_.size, dist2);
+        block_detail::box_distances2(&pos_[0][b], &pos_[1][b], &pos_[2][b], n, target.box_centre,
+                                     target.box_half, margin, box_.size, wrap_at, dist2);
         out.make_room(n);
         for (std::uint32_t k = b; k < node.end; ++k) {
           const double lim = limit(h_[k]);

@@ -195,13 +195,37 @@ void select(const Box& box, const NeighbourBlock& b, const std::array<double, 3>
     select(b, Separation<false>{x, box.size, half}, keep, out);
 }
 
+// The squared distances from the box centre c +- half to the n points (x, y, z), each axis less
+// the margin and clamped at 0, under the minimum image where a separation exceeds wrap_at
+// (HUGE_VAL per axis: none), into d2: one vectorised pass (narrow_block, Octree::gather_walk).
+// The wide copy may fuse a multiply-add, which moves a value by an ulp, far less than the
+// margin: a point so decided lies beyond the limit from every point of the box.
+PSPH_VECTOR_CLONES
+inline void box_distances2(const double* x, const double* y, const double* z, std::size_t n,
+                           const std::array<double, 3>& centre, const std::array<double, 3>& half,
+                           double margin, const std::array<double, 3>& side,
+                           const std::array<double, 3>& wrap_at, double* d2) {
+  const std::array<double, 3> c = centre, w = half, L = side, at = wrap_at;  // d2 aliases none
+#pragma omp simd
+  for (std::size_t m = 0; m < n; ++m) {
+    const double p[3] = {x[m], y[m], z[m]};
+    double sum = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = std::abs(wrap(p[a] - c[a], L[a], at[a])) - w[a] - margin;
+      const double dd = std::max(d, 0.0);
+      sum += dd * dd;
+    }
+    d2[m] = sum;
+  }
+}
+
 }  // namespace block_detail
 
 // Fills `out` with the entries of `b` (in order) within reach of some point of the box [lo, hi]
 // (Symmetric: within max(reach, h_m)). For [lo, hi] inside the box of b's leaf and reach <=
 // b.reach, `out` keeps b's guarantee for the points of [lo, hi]. The margin (about 500 ulp of the
 // coordinates) absorbs the roundoff of the box centre and of the distances. The distances are
-// one vectorised pass (scratch b.r2), the copy a branch-free one that writes every entry
+// one vectorised pass (box_distances2, scratch b.r2), the copy a branch-free one that writes every entry
 // (append_if). Here that measured faster than compact_hits with a gather of the kept entries
 // (docs/performance.md).
 template <bool Symmetric>
@@ -220,18 +244,8 @@ void narrow_block(const Box& box, const NeighbourBlock& b, const std::array<doub
   const std::size_t n = b.size();
   if (b.r2.size() < n) b.r2.resize(n);
   double* const d2 = b.r2.data();
-  const double *const bx = b.x.data(), *const by = b.y.data(), *const bz = b.z.data();
-#pragma omp simd
-  for (std::size_t m = 0; m < n; ++m) {
-    const double x[3] = {bx[m], by[m], bz[m]};
-    double sum = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      const double d = std::abs(block_detail::wrap(x[a] - c[a], L[a], wrap_at[a])) - half[a] - margin;
-      const double dd = std::max(d, 0.0);
-      sum += dd * dd;
-    }
-    d2[m] = sum;
-  }
+  block_detail::box_distances2(b.x.data(), b.y.data(), b.z.data(), n, c, half, margin, L, wrap_at,
+                               d2);
   out.clear(reach, b.wrap);
   out.make_room(n);
   const double reach2 = reach * reach;

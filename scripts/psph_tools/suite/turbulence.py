@@ -63,13 +63,13 @@ def run_metrics(result):
                "E_mass": mean.mass.tolist(),
                "inertial_k": [float(k) for k in mean.k[inertial]],
                "compensated_flatness": turbulence.flatness(mean.k, mean.volume, inertial),
-               "flat_range": flat_range(mean, float(params["TurbDriveKMax"]), level),
+               "flat_range": flat_range_metric(mean, float(params["TurbDriveKMax"]), level),
                "wall_seconds": result.wall_seconds, "psph_wall_seconds": psph_wall,
                "steps": steps, "particle_updates": updates}
     return metrics, mean
 
 
-def flat_range(spectra, k_drive_max, kolmogorov_level):
+def flat_range_metric(spectra, k_drive_max, kolmogorov_level):
     """The widest k range between the driving band and the kernel-scale noise (whose rise the
     paper sees at ~2 h: k < 2 pi / (2 mean h)) over which E(k) k^(5/3) stays within a factor
     1.5 (the issue's "Kolmogorov range visible"): its ends, their ratio, and the mean of
