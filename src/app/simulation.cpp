@@ -240,9 +240,11 @@ double Simulation::density_within_halo(const std::vector<std::uint32_t>& owned) 
 // makes the same choice.
 void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub_step) {
   timers_.time("density", [&] {
-    if (!sub_step) {  // the Cullen & Dehnen indicator reads the neighbours' accelerations too
+    if (!sub_step) {  // the Cullen & Dehnen indicator reads the neighbours' accelerations too,
+                      // y_rate their thermal rates (both new after a force phase of every particle)
       domain_.update_ghosts<double>({&p_.vel_pred[0], &p_.vel_pred[1], &p_.vel_pred[2],
-                                     &p_.thermal_pred, &p_.acc[0], &p_.acc[1], &p_.acc[2]});
+                                     &p_.thermal_pred, &p_.acc[0], &p_.acc[1], &p_.acc[2],
+                                     &p_.dthermal_dt});
       hydro_->update_weights(p_, indices_from(domain_.owned(), p_.size()));
     }
     density_within_halo(owned);

@@ -73,7 +73,8 @@ def reference_2(tmp_path_factory, sedov_ic, run_psph):
 
 @pytest.fixture(scope="module")
 def seed():
-    value = random.SystemRandom().randrange(2**32)
+    # PSPH_TEST_SEED repeats a failure whose message printed its seed.
+    value = int(os.environ.get("PSPH_TEST_SEED", random.SystemRandom().randrange(2**32)))
     print(f"test_restart seed {value}")
     return value
 
