@@ -81,14 +81,15 @@ foreach(problem sod sedov)
                    $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR} ${problem} 2 3 4)
   set_tests_properties(mpi_${problem}_ranks_agree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endforeach()
-# Adaptive Sod: some ranks have every particle in the density set while others do not.
+# Adaptive Sod: some ranks have every particle active while others do not.
 add_test(NAME mpi_sod_adaptive_ranks_agree
          COMMAND ${PSPH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_agreement.py
                  $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR} sod 2 --adaptive --time-max 0.2)
 set_tests_properties(mpi_sod_adaptive_ranks_agree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+# Two output intervals: the steps after a segment end read what every ghost got at it.
 add_test(NAME mpi_sedov_adaptive_ranks_agree
          COMMAND ${PSPH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_agreement.py
-                 $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR} sedov 2 4 --adaptive)
+                 $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR} sedov 2 4 --adaptive --segments 2)
 add_test(NAME mpi_sedov_adaptive_4ranks
          COMMAND ${PSPH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/sedov_adaptive.py
                  $<TARGET_FILE:psph> ${PROJECT_SOURCE_DIR} 4

@@ -233,11 +233,11 @@ double Simulation::density_within_halo(const std::vector<std::uint32_t>& owned) 
   }
 }
 
-// The density of `owned`: on a sub-step (the density set, right after the ghosts were drifted
-// or received) only the fields of `owned` go to the ghosts; otherwise (every particle, after
-// kicks or a change of the thermal variable) the ghosts' predicted velocity and thermal variable
-// (and from it their weights) are refreshed first and every ghost's fields updated. Every rank
-// makes the same choice.
+// The density of `owned`: on a sub-step (the active particles, right after the ghosts were
+// drifted or received) only the fields of `owned` go to the ghosts; otherwise (every particle,
+// after kicks or a change of the thermal variable) the ghosts' predicted velocity and thermal
+// variable (and from it their weights) are refreshed first and every ghost's fields updated.
+// Every rank makes the same choice.
 void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub_step) {
   timers_.time("density", [&] {
     if (!sub_step) {  // the Cullen & Dehnen indicator reads the neighbours' accelerations too,
@@ -255,7 +255,7 @@ void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub
         &p_.alpha};
     if (!sub_step) {
       domain_.update_ghosts<double>(fields);
-    } else {  // only the particles of the density set changed
+    } else {  // only the active particles changed
       std::vector<std::uint8_t> flags(domain_.owned(), 0);
       for (const std::uint32_t i : owned) flags[i] = 1;
       domain_.update_ghosts<double>(fields, flags);
@@ -348,16 +348,12 @@ void Simulation::inject_energy() {
                r.density_updates);
 }
 
-// Density of the active gas particles and their neighbours (the active ghosts' owned neighbours
-// included), forces of the active gas and collisionless particles.
+// Density and forces of the active gas particles, forces of the active collisionless ones. The
+// inactive neighbours' kernel sums are their predictions at this time (kernel_sum_prediction.hpp),
+// as in GADGET-2 and SWIFT; docs/architecture.md, "What a step costs".
 void Simulation::compute_forces(const std::vector<std::uint32_t>& active,
                                 const std::vector<std::uint32_t>& active_c) {
-  if (has_gas()) {
-    std::vector<std::uint32_t> set;
-    timers_.time("density",
-                 [&] { set = stepper_.density_set(p_, tree_, active, ghost_steps({})); });
-    density_phase(set, true);
-  }
+  if (has_gas()) density_phase(active, true);
   force_phase(active, active_c);
 }
 

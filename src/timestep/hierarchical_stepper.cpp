@@ -1,7 +1,6 @@
 #include "psph/timestep/hierarchical_stepper.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <string>
 #include <utility>
 
@@ -13,7 +12,6 @@
 #include "psph/timestep/kick_drift.hpp"
 #include "psph/timestep/step_kicks.hpp"
 #include "psph/timestep/timestep_criteria.hpp"
-#include "psph/tree/symmetric_neighbourhoods.hpp"
 
 namespace psph {
 
@@ -128,60 +126,6 @@ std::vector<std::uint32_t> HierarchicalStepper::active_ghosts(std::size_t owned)
   for (std::size_t g = owned; g < steps_.size(); ++g)
     if (now_ == 0 || steps_.end[g] == now_) list.push_back(static_cast<std::uint32_t>(g));
   return list;
-}
-
-// Marks every particle within max(h_i, h_j) of a particle of `which` (one selection per particle
-// from its leaf's block, symmetric_neighbourhoods.hpp).
-void HierarchicalStepper::mark_neighbours(const Particles& p, const Octree& tree,
-                                          std::span<const std::uint32_t> which,
-                                          std::vector<std::uint8_t>& in_set) const {
-  for_each_symmetric_neighbourhood(tree, p, which, [&](std::uint32_t, const NeighbourList& n) {
-    for (std::size_t m = 0; m < n.size(); ++m)
-      std::atomic_ref<std::uint8_t>(in_set[n.index[m]]).store(1, std::memory_order_relaxed);
-  });
-}
-
-// The same relation seen from the other side: every owned particle that is active (flag) or has
-// an active particle (owned or ghost, flag) within max(h_i, h_j). One search per inactive particle.
-void HierarchicalStepper::mark_near_active(const Particles& p, const Octree& tree,
-                                           std::size_t owned,
-                                           const std::vector<std::uint8_t>& active_flag,
-                                           std::vector<std::uint8_t>& in_set) const {
-  std::vector<std::uint32_t> inactive;
-  for (std::uint32_t j = 0; j < owned; ++j) {
-    in_set[j] = active_flag[j];
-    if (active_flag[j] == 0) inactive.push_back(j);
-  }
-  for_each_symmetric_neighbourhood(tree, p, inactive, [&](std::uint32_t j, const NeighbourList& n) {
-    bool near = false;
-    for (std::size_t m = 0; m < n.size(); ++m) near = near || active_flag[n.index[m]] != 0;
-    in_set[j] = near ? 1 : 0;
-  });
-}
-
-// The pair relation r < max(h_i, h_j) is symmetric and both walks read the same tree, so walking
-// from the active particles or from the inactive ones gives the same set: the fewer walks win.
-std::vector<std::uint32_t> HierarchicalStepper::density_set(
-    const Particles& p, const Octree& tree, std::span<const std::uint32_t> active,
-    const GhostSteps& ghosts) const {
-  const std::size_t owned = ghosts.owned_of(p.size());
-  if (active.size() == owned) return {active.begin(), active.end()};
-  const std::vector<std::uint32_t> ghosts_active = active_ghosts(owned);
-  std::vector<std::uint8_t> in_set(p.size(), 0);
-  if (active.size() + ghosts_active.size() <= owned - active.size()) {
-    std::vector<std::uint32_t> walkers(active.begin(), active.end());  // one walk per leaf
-    walkers.insert(walkers.end(), ghosts_active.begin(), ghosts_active.end());
-    mark_neighbours(p, tree, walkers, in_set);
-  } else {
-    std::vector<std::uint8_t> active_flag(p.size(), 0);
-    for (const std::uint32_t i : active) active_flag[i] = 1;
-    for (const std::uint32_t g : ghosts_active) active_flag[g] = 1;
-    mark_near_active(p, tree, owned, active_flag, in_set);
-  }
-  std::vector<std::uint32_t> set;
-  for (std::size_t j = 0; j < owned; ++j)
-    if (in_set[j]) set.push_back(static_cast<std::uint32_t>(j));
-  return set;
 }
 
 void HierarchicalStepper::finish_steps(Particles& p, HydroSolver& hydro,

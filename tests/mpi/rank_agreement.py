@@ -1,7 +1,7 @@
 """ctest driver: a ci-size problem run on 1 rank and on several, compared particle by particle.
 
 Usage: rank_agreement.py PSPH SOURCE_DIR {sod|sedov} RANKS... [--time-max T] [--rtol R]
-                          [--adaptive] [--set KEY=VALUE ...] [--expect-rebalance]
+                          [--adaptive] [--segments N] [--set KEY=VALUE ...] [--expect-rebalance]
 
 Global step (IndividualTimesteps 0) for a fixed end time: every particle's position, velocity,
 u and A must agree with the 1-rank run to 1e-10 relative, and so must the conserved totals (each
@@ -13,7 +13,10 @@ a density by O(1 / N_ngb) = 1e-2.
 With --adaptive the problem's own individual steps and limiter are kept: the wake-ups of the
 limiter then cross ranks, and the same tolerance shows that every rank count takes the same
 steps and wakes the same particles as the serial run (one different bin would change a
-particle's trajectory at first order in dt). With --expect-rebalance (e.g. an off-centre blast,
+particle's trajectory at first order in dt). With --segments N the run has N output intervals
+(every particle synchronised, its density recomputed and a snapshot written at each end) and
+the last snapshot is compared: a field left stale on the ghosts at a segment end shows in the
+steps after it. With --expect-rebalance (e.g. an off-centre blast,
 --set "InjectionCentre=1.5 1.5 1.5", whose work gathers on few ranks) every many-rank run must
 also have redistributed its particles during the run (more than the first decomposition).
 """
@@ -60,6 +63,7 @@ def main(argv=None):
     ap.add_argument("--time-max", type=float, default=None)
     ap.add_argument("--rtol", type=float, default=1e-10)
     ap.add_argument("--adaptive", action="store_true")
+    ap.add_argument("--segments", type=int, default=1)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--expect-rebalance", action="store_true")
     args = ap.parse_args(argv)
@@ -67,7 +71,8 @@ def main(argv=None):
     from psph_tools.rank_comparison import compare_runs
 
     time_max = args.time_max or {"sod": 0.05, "sedov": 0.003}[args.problem]
-    overrides = {"TimeMax": time_max, "TimeBetSnapshot": time_max}
+    overrides = {"TimeMax": time_max, "TimeBetSnapshot": time_max / args.segments}
+    last = f"snapshot_{args.segments:03d}.hdf5"
     if not args.adaptive:
         overrides["IndividualTimesteps"] = 0
     overrides |= dict(item.split("=", 1) for item in args.set)
@@ -80,7 +85,7 @@ def main(argv=None):
         for ranks in args.ranks:
             out = tmp / f"r{ranks}"
             stdout = run(args.psph, args.source, args.problem, ic, out, ranks, overrides)
-            fields, totals = compare_runs(tmp / "r1", out, "snapshot_001.hdf5")
+            fields, totals = compare_runs(tmp / "r1", out, last)
             worst_field = max(fields.values())
             worst_total = max(totals.values())
             domain = [line for line in stdout.splitlines() if line.startswith("domain:")]

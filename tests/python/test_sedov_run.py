@@ -211,11 +211,12 @@ def test_kernel_injection_makes_the_schemes_agree(sedov_run):
 @pytest.mark.parametrize("formulation", SCHEMES)
 def test_energy_with_adaptive_steps_and_limiter(sedov_run, formulation, injection):
     # Measured dE/E (density-entropy, pressure-energy, pressure-entropy): top hat 3.1e-4,
-    # -4.0e-4, 3.3e-4; kernel injection 4.3e-4, -6.6e-4, 7.9e-4; ci configuration 3.9e-4,
-    # -1.8e-4, 5.3e-4. Pressure-energy with kernel injection is the global step's own truncation
+    # -1.5e-4, 4.6e-4; kernel injection 4.5e-4, -6.9e-4, 7.7e-4; ci configuration 4.1e-4,
+    # -1.9e-4, 5.3e-4. Pressure-energy with kernel injection is the global step's own truncation
     # (-8.8e-4 at this CourantFac); the rest of the adaptive-step error is that of neighbours in
     # different bins, which sharing the lower bin within a factor 2 of step halves (docs/sedov.md).
     run = sedov_run(formulation, **injection)
+    print(f"{formulation}: dE/E {run.energy:.3e} over {len(run.table['time'])} rows")
     assert len(run.table["time"]) > 40
     assert abs(run.energy) <= 1e-3, f"dE/E = {run.energy:.3e}"
 
@@ -253,10 +254,19 @@ def test_global_step_error_is_second_order_with_no_floor(sedov_run, formulation)
 @pytest.mark.parametrize("formulation", SCHEMES)
 def test_limiter_off_loses_conservation(sedov_run, formulation):
     # Without the limiter, cold particles on long steps are hit mid-step by the blast (Hopkins
-    # 2012 §3.2, footnote 6). Measured dE/E at this size: 5.7e-2, 2.8e-2, -3.1e-2 against
-    # 3.2e-4, 3.6e-4, 6.8e-5 with it (100-450x); the limiter must gain at least 10x.
+    # 2012 §3.2, footnote 6). Measured dE/E at this size: 1.4e-1 and 8.2e-1 (density-entropy,
+    # pressure-entropy) against 3.1e-4 and 4.6e-4 with it (400-1800x); the limiter must gain at
+    # least 10x. Or the run cannot go on: a particle that integrates over its whole long step
+    # the rate the arriving blast gave it can be kicked to u < 0 (Saitoh & Makino 2009, §2),
+    # which psph refuses with a one-line error. Pressure-energy does so since the inactive
+    # neighbours' kernel sums are predicted rather than recomputed.
     with_limiter = sedov_run(formulation).energy
-    without = sedov_run(formulation, TimestepLimiter=0).energy
+    try:
+        without = sedov_run(formulation, TimestepLimiter=0).energy
+    except AssertionError as stopped:
+        assert "would become" in str(stopped), str(stopped)
+        print(f"{formulation}: dE/E {with_limiter:.2e} with the limiter; stopped without it")
+        return
     print(f"{formulation}: dE/E {with_limiter:.2e} with the limiter, {without:.2e} without")
     assert abs(without) >= 10.0 * abs(with_limiter)
 

@@ -47,10 +47,10 @@ class BlastRun {
     evaluate_density(active);
     solver_->forces(p_, tree_, box_, active);
   }
-  // As the app: density of the active particles and their neighbours, forces of the active.
+  // As the app: density and forces of the active particles.
   void evaluate_step(const std::vector<std::uint32_t>& active) {
     tree_.build(p_.pos, p_.h, p_.mass, box_);
-    solver_->density(p_, tree_, box_, stepper_->density_set(p_, tree_, active));
+    solver_->density(p_, tree_, box_, active);
     tree_.refresh_h(p_.h);
     solver_->forces(p_, tree_, box_, active);
   }

@@ -60,7 +60,7 @@ inline constexpr double search_margin = 1.05;
 // x_i of the particles `which` from their predicted thermal state. The density loop needs x_j of
 // every neighbour, active or not: it computes them for its own particles, and the kernel-sum
 // prediction keeps them for the rest (kernel_sum_prediction.hpp), so a step costs what its
-// density set costs (HydroSolver::density says who must refresh what).
+// active particles cost (HydroSolver::density says who must refresh what).
 template <class Form>
 void compute_weights(Particles& p, double gamma, std::span<const std::uint32_t> which) {
   const auto n = static_cast<std::int64_t>(which.size());

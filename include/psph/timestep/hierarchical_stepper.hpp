@@ -9,7 +9,7 @@
 // Use per segment [t0, t1], with forces of every particle known at t0:
 //   begin_segment(t0, t1); start_steps(all)
 //   while (!segment_done()) {
-//     drift_to_next(); [tree; density of density_set(active()), forces of active()];
+//     drift_to_next(); [tree; density and forces of active()];
 //     finish_steps(active);
 //     if (!segment_done()) start_steps(active);
 //   }
@@ -75,19 +75,6 @@ class HierarchicalStepper {
   std::vector<std::uint32_t> active(std::size_t owned = GhostSteps{}.owned) const;
   // The ghosts whose steps end now (all of them at the start of a segment).
   std::vector<std::uint32_t> active_ghosts(std::size_t owned) const;
-  // `active` and every particle they interact with in the force loop (r < max(h_i, h_j), on
-  // the tree built at the current positions), in increasing index order: the particles whose
-  // density fields the forces read. Recomputing them, rather than using the drifted kernel sums
-  // of inactive neighbours, keeps the pressure of a neighbour consistent with its neighbours'
-  // current thermal state: in the pressure formulations P_j depends on them (Sedov 32^3,
-  // pressure-energy: |dE/E| 1.4e-3 with drifted sums, 3.6e-4 recomputed).
-  // With ghosts, the active ghosts mark their owned neighbours too and only owned particles are
-  // returned (the halo is symmetric, so every active neighbour of an owned particle is here).
-  // The tree walks start from the active particles or, when most are active, from the inactive
-  // ones (each looks for an active neighbour): the same set for fewer walks.
-  std::vector<std::uint32_t> density_set(const Particles& p, const Octree& tree,
-                                         std::span<const std::uint32_t> active,
-                                         const GhostSteps& ghosts = {}) const;
   // Closing half kicks of `active` (after their density and forces at the current time); their
   // predictions and density fields then describe the kicked state.
   void finish_steps(Particles& p, HydroSolver& hydro, std::span<const std::uint32_t> active);
@@ -97,12 +84,6 @@ class HierarchicalStepper {
                                   int max_bin, std::string& error) const;
   OwnSteps own_steps(Particles& p, std::span<const std::uint32_t> active,
                      const GhostSteps& ghosts) const;
-  void mark_neighbours(const Particles& p, const Octree& tree,
-                       std::span<const std::uint32_t> which,
-                       std::vector<std::uint8_t>& in_set) const;
-  void mark_near_active(const Particles& p, const Octree& tree, std::size_t owned,
-                        const std::vector<std::uint8_t>& active_flag,
-                        std::vector<std::uint8_t>& in_set) const;
 
   TimestepConfig cfg_;
   ViscosityConfig viscosity_;  // of the alpha evolution in the kicks
