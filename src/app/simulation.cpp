@@ -239,6 +239,7 @@ double Simulation::density_within_halo(const std::vector<std::uint32_t>& owned) 
 // variable (and from it their weights) are refreshed first and every ghost's fields updated.
 // Every rank makes the same choice.
 void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub_step) {
+  kept_.clear();  // h changes
   timers_.time("density", [&] {
     if (!sub_step) {  // the Cullen & Dehnen indicator reads the neighbours' accelerations too,
                       // y_rate their thermal rates (both new after a force phase of every particle)
@@ -266,12 +267,18 @@ void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub
 
 // Hydro forces of the gas particles `owned` (with gas), then gravity of those and of the
 // collisionless particles `collisionless`, with the mesh's field of every particle at the end of
-// a PM step (every particle is active there).
+// a PM step (every particle is active there). Where the limiter reads most neighbourhoods (a
+// blast, not a shock tube), the force loop keeps them for it (start_gas_steps), 4 bytes per
+// neighbour of each active particle.
 void Simulation::force_phase(const std::vector<std::uint32_t>& owned,
                              const std::vector<std::uint32_t>& collisionless) {
+  if (stepper_.limiter_reads_neighbourhoods())
+    kept_.keep_for(owned, p_.size());
+  else
+    kept_.clear();
   if (has_gas())
     timers_.time("force", [&] {
-      domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned); });
+      domain_.collectively([&] { hydro_->forces(p_, tree_, setup_.box, owned, &kept_); });
     });
   const bool mesh = pm_ && pm_->due(stepper_.now());
   if (gravity_)
@@ -393,7 +400,7 @@ int Simulation::start_gas_steps(const std::vector<std::uint32_t>& active, int ma
   timers_.time("timestep", [&] {
     kicks([&] {
       domain_.collectively(
-          [&] { stepper_.start_steps(p_, tree_, active, ghost_steps(active), max_bin); });
+          [&] { stepper_.start_steps(p_, tree_, active, ghost_steps(active), max_bin, &kept_); });
     });
   });
   const int bin = active.empty() ? max_bin : stepper_.steps().bin[active.front()];

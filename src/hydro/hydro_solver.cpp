@@ -22,8 +22,8 @@ class HydroSolverImpl final : public HydroSolver {
     return density_loop<Form, K>(p, tree, cfg_, active);
   }
   void forces(Particles& p, const Octree& tree, const Box& /*box*/,
-              std::span<const std::uint32_t> active) override {
-    force_loop<Form, K>(p, tree, cfg_, active, inputs_, input_state_);
+              std::span<const std::uint32_t> active, KeptNeighbourhoods* keep) override {
+    force_loop<Form, K>(p, tree, cfg_, active, inputs_, input_state_, keep);
   }
   void predict(Particles& p, std::span<const std::uint32_t> which, double dt) override {
     predict_kernel_sums<Form>(p, which, dt, cfg_);

@@ -77,7 +77,7 @@ OwnSteps HierarchicalStepper::own_steps(Particles& p, std::span<const std::uint3
 
 void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
                                       std::span<const std::uint32_t> active, GhostSteps ghosts,
-                                      int max_bin) {
+                                      int max_bin, const KeptNeighbourhoods* kept) {
   std::string error;
   std::vector<int> bins = requested_bins(p, active, max_bin, error);
   // Every rank stops here if one failed; only the failing ranks throw (Domain::collectively
@@ -90,7 +90,7 @@ void HierarchicalStepper::start_steps(Particles& p, const Octree& tree,
   ghosts.active = active_ghosts(ghosts.owned_of(p.size()));
   if (cfg_.individual && cfg_.limiter)
     wake_ups = limiter_.apply(tree, p, steps_, active, now_, cfg_.limiter_bins, bins,
-                              own_steps(p, active, ghosts), ghosts);
+                              own_steps(p, active, ghosts), ghosts, kept);
   for (std::size_t k = 0; k < active.size(); ++k) {
     const std::uint32_t i = active[k];
     steps_.bin[i] = bins[k];

@@ -83,9 +83,11 @@ double lowest_signal_velocity(std::span<const double> vsig) {
 // larger than every own bin present, and whose signal velocity is within 2^L of every one
 // present (so that neither pass can change anything through it) skips its neighbour search: in
 // a flow with a narrow range of bins and signal velocities (a shock tube) that is most particles.
+// The neighbourhoods `kept` holds are read there, not searched, and not copied for the scatter.
 void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<const int> compared,
                              std::span<const double> vsig, const OwnSteps& own,
-                             std::span<const std::uint32_t> active, int L, std::span<int> bins) {
+                             std::span<const std::uint32_t> active, int L, std::span<int> bins,
+                             const KeptNeighbourhoods* kept) {
   const std::vector<int> requested(bins.begin(), bins.end());
   const BinRange range = bin_range(compared);
   const int lowest_own = lowest_own_bin(own);
@@ -93,20 +95,22 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
   wakes_by_vsig_ = std::ldexp(lowest_signal_velocity(vsig), L);
   const double tick = own.timeline.tick();
   std::vector<std::uint32_t> searched;
+  scatters_.assign(active.size(), 0);
   for (std::size_t k = 0; k < active.size(); ++k) {
     neighbours_[k].clear();
     if (requested[k] - L > range.lowest || requested[k] + L < range.highest ||
         requested[k] > lowest_own || vsig[active[k]] > wakes_by_vsig_)
       searched.push_back(active[k]);
   }
-  for_each_symmetric_neighbourhood(tree, p, searched, [&](std::uint32_t i, const NeighbourList& n) {
+  searched_share_ = active.empty() ? 0.0 : static_cast<double>(searched.size()) / active.size();
+  for_each_symmetric_index_list(tree, p, searched, kept, [&](std::uint32_t i,
+                                                              std::span<const std::uint32_t> n) {
     const auto k = static_cast<std::size_t>(slot_[i]);
     // Bins grow with the step, so the lowest bin shared is that of the shortest step shared
     // (one bin_for per particle, not per pair); steps below a tick have no bin and are not.
     int lowest = std::numeric_limits<int>::max() - L;
     double shortest_shared = HUGE_VAL;
-    for (std::size_t m = 0; m < n.size(); ++m) {
-      const std::uint32_t j = n.index[m];
+    for (const std::uint32_t j : n) {
       if (j == i) continue;
       lowest = std::min(lowest, compared[j]);
       if (own.dt[i] < 2.0 * own.dt[j] && own.dt[j] >= tick)
@@ -117,8 +121,9 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
                            : std::min(requested[k], own.timeline.bin_for(shortest_shared));
     bins[k] = std::min(shared, lowest + L);
     if (!scatter_acts(bins[k], vsig[i], L)) return;
-    for (std::size_t m = 0; m < n.size(); ++m)
-      if (n.index[m] != i) neighbours_[k].push_back(n.index[m]);
+    scatters_[k] = 1;
+    if (kept && kept->holds(i)) return;  // the scatter pass reads it there
+    neighbours_[k].assign(n.begin(), n.end());
   });
 }
 
@@ -143,7 +148,8 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
                                            const ParticleSteps& steps,
                                            std::span<const std::uint32_t> active, Tick ti, int L,
                                            std::span<int> bins, const OwnSteps& own,
-                                           const GhostSteps& ghosts) {
+                                           const GhostSteps& ghosts,
+                                           const KeptNeighbourhoods* kept) {
   const std::size_t owned = ghosts.owned_of(p.size());
   slot_.assign(p.size(), -1);
   for (std::size_t k = 0; k < active.size(); ++k) slot_[active[k]] = static_cast<int>(k);
@@ -154,7 +160,7 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
   std::vector<double> vsig(p.vsig_max.begin(), p.vsig_max.end());
   ghosts.share_values(vsig);
   neighbours_.resize(active.size());
-  gather(tree, p, compared, vsig, own, active, L, bins);
+  gather(tree, p, compared, vsig, own, active, L, bins, kept);
   std::vector<int> gathered = std::move(compared);
   for (std::size_t k = 0; k < active.size(); ++k) gathered[active[k]] = bins[k];
   ghosts.share_values(gathered);
@@ -162,8 +168,13 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
   const Scatter scatter{steps, slot_, gathered, vsig, bins, wake, owned, ti, L};
   const auto n = static_cast<std::int64_t>(active.size());
 #pragma omp parallel for schedule(dynamic, 64) if (n >= min_parallel_neighbour_loop)
-  for (std::int64_t k = 0; k < n; ++k)
-    for (const std::uint32_t j : neighbours_[k]) scatter(active[k], gathered[active[k]], j);
+  for (std::int64_t k = 0; k < n; ++k) {
+    if (scatters_[k] == 0) continue;
+    const std::uint32_t i = active[k];
+    const bool held = kept && kept->holds(i);
+    for (const std::uint32_t j : held ? kept->of(i) : std::span<const std::uint32_t>(neighbours_[k]))
+      if (j != i) scatter(i, gathered[i], j);
+  }
   scatter_from_ghosts(tree, p, steps, ghosts, gathered, vsig, ti, L, bins, wake);
   std::vector<WakeUp> wake_ups;
   for (std::size_t j = 0; j < wake.size(); ++j)

@@ -25,6 +25,7 @@
 #include "psph/timestep/collisionless_stepper.hpp"
 #include "psph/timestep/hierarchical_stepper.hpp"
 #include "psph/timestep/long_range_stepper.hpp"
+#include "psph/tree/kept_neighbourhoods.hpp"
 #include "psph/tree/octree.hpp"
 #include "psph/turbulence/driving_work.hpp"
 #include "psph/turbulence/turbulence_driving.hpp"
@@ -111,6 +112,7 @@ class Simulation {
   Octree tree_;
   Vec3Field tree_build_pos_;           // positions (owned, ghosts) of the tree's last build
   double tree_spread_at_build_ = 0.0;  // its Octree::leaf_spread() then
+  KeptNeighbourhoods kept_;            // the force loop's, for the limiter (force_phase)
   std::unique_ptr<HydroSolver> hydro_;
   PhaseTimers timers_;
   std::unique_ptr<ConservationLog> log_;  // root rank only

@@ -23,6 +23,7 @@
 #include "psph/kernels/kernel.hpp"
 #include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree.hpp"
+#include "psph/tree/kept_neighbourhoods.hpp"
 #include "psph/tree/symmetric_neighbourhoods.hpp"
 
 namespace psph {
@@ -217,30 +218,33 @@ void store_forces(Particles& p, std::uint32_t i, const ForceSums& s, const GasLa
 // its active particles, narrowed per chunk).
 template <class Form, class K, bool Conduct>
 void run_force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
-                    std::span<const std::uint32_t> active, const LazyInputs<Form>& inputs) {
+                    std::span<const std::uint32_t> active, const LazyInputs<Form>& inputs,
+                    KeptNeighbourhoods* keep) {
   const double alpha_u = cfg.conduction.alpha;
   const GasLaw gas = cfg.gas();
   for_each_symmetric_neighbourhood(tree, p, active, [&](std::uint32_t i, const NeighbourList& n) {
     inputs.ensure(n);  // i itself is in n (r = 0)
     store_forces<Form>(p, i, particle_sums<Form, K, Conduct>(inputs.inputs(), i, alpha_u, n),
                        gas);
+    if (keep && keep->wanted(i)) keep->record(i, n);
   });
 }
 
 }  // namespace force_detail
 
 // The force loop over the active particles (OpenMP). `inputs` and `state` are scratch storage,
-// reused. The conduction scheme is chosen here, once: only price08 pays for the conduction term.
+// reused; the neighbourhoods `keep` wants (if not null) are kept in it for the timestep limiter.
+// The conduction scheme is chosen here, once: only price08 pays for the conduction term.
 template <class Form, class K>
 void force_loop(Particles& p, const Octree& tree, const HydroConfig& cfg,
                 std::span<const std::uint32_t> active, std::vector<ForceInput>& inputs,
-                std::vector<std::uint8_t>& state) {
+                std::vector<std::uint8_t>& state, KeptNeighbourhoods* keep = nullptr) {
   using namespace force_detail;
   const LazyInputs<Form> lazy(p, cfg, active.size(), inputs, state);
   if (cfg.conduction.scheme == ConductionScheme::price08)
-    run_force_loop<Form, K, true>(p, tree, cfg, active, lazy);
+    run_force_loop<Form, K, true>(p, tree, cfg, active, lazy, keep);
   else
-    run_force_loop<Form, K, false>(p, tree, cfg, active, lazy);
+    run_force_loop<Form, K, false>(p, tree, cfg, active, lazy, keep);
 }
 
 }  // namespace psph

@@ -12,6 +12,7 @@
 namespace psph {
 
 class Octree;
+class KeptNeighbourhoods;
 
 class HydroSolver {
  public:
@@ -27,9 +28,10 @@ class HydroSolver {
                        std::span<const std::uint32_t> active) = 0;
   // Force loop (force_loop.hpp) over the active particles: acc, dthermal_dt, vsig_max. Needs the
   // density fields of every neighbour, and the tree's h refreshed (Octree::refresh_h) after
-  // density().
+  // density(). The neighbourhoods of the particles `keep` wants are kept in it (if not null).
   virtual void forces(Particles& p, const Octree& tree, const Box& box,
-                      std::span<const std::uint32_t> active) = 0;
+                      std::span<const std::uint32_t> active,
+                      KeptNeighbourhoods* keep = nullptr) = 0;
   // Carries the density fields of the particles `which` over a drift of dt, or with dt = 0
   // re-expresses them for a kicked thermal variable (kernel_sum_prediction.hpp). Call after
   // drift() has predicted thermal_pred.

@@ -62,13 +62,20 @@ class HierarchicalStepper {
   // the current positions with h refreshed): requested bins, limiter, opening half kicks and the
   // wake-ups of slow neighbours. No bin exceeds max_bin (TreePM's PM step, long_range_stepper.hpp;
   // with a global step, the collisionless particles' smallest: collisionless_stepper.hpp).
-  // Throws RunError for a step below MinSizeTimestep or one tick.
+  // Throws RunError for a step below MinSizeTimestep or one tick. The limiter reads the
+  // neighbourhoods `kept` holds (from the force loop just run) instead of searching them.
   void start_steps(Particles& p, const Octree& tree, std::span<const std::uint32_t> active,
-                   GhostSteps ghosts = {}, int max_bin = Timeline::max_bin);
+                   GhostSteps ghosts = {}, int max_bin = Timeline::max_bin,
+                   const KeptNeighbourhoods* kept = nullptr);
   // Drifts every particle of p (no ghosts) to the next synchronisation point of all ranks, the
   // earlier of their next step end and other_end (the collisionless particles'); returns the time
   // step taken.
   double drift_to_next(Particles& p, HydroSolver& hydro, Tick other_end = Timeline::ticks);
+  // Whether the limiter reads most active particles' neighbourhoods (at the last start_steps):
+  // then the force loop's are worth keeping for it.
+  bool limiter_reads_neighbourhoods() const {
+    return cfg_.individual && cfg_.limiter && limiter_.searched_share() >= 0.5;
+  }
   // The particles woken by the last start_steps() (their step was cut short).
   const std::vector<std::uint32_t>& woken() const { return woken_; }
   // The owned particles whose steps end now, in increasing index order.

@@ -14,6 +14,7 @@
 #include "psph/timestep/ghost_steps.hpp"
 #include "psph/timestep/particle_steps.hpp"
 #include "psph/timestep/timeline.hpp"
+#include "psph/tree/kept_neighbourhoods.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {
@@ -51,16 +52,22 @@ class TimestepLimiter {
   // With ghosts (active: the owned ones, ghosts.active: the ghosts active at ti), the compared and
   // the gathered bins reach the ghosts through ghosts.share, the active ghosts lower the bins of
   // their owned neighbours and wake them as an owned particle would, and wake-ups are returned
-  // for owned particles only: each owner finds its own, the same as on one rank.
+  // for owned particles only: each owner finds its own, the same as on one rank. The active
+  // particles whose neighbourhoods `kept` holds (from this step's force loop) are not searched.
   std::vector<WakeUp> apply(const Octree& tree, const Particles& p, const ParticleSteps& steps,
                             std::span<const std::uint32_t> active, Tick ti, int L,
                             std::span<int> bins, const OwnSteps& own,
-                            const GhostSteps& ghosts = {});
+                            const GhostSteps& ghosts = {},
+                            const KeptNeighbourhoods* kept = nullptr);
+  // The share of the active particles whose neighbourhoods the last apply() read (searched or
+  // kept): in a flow with a narrow range of bins (a shock tube) few, in a blast most.
+  double searched_share() const { return searched_share_; }
 
  private:
   void gather(const Octree& tree, const Particles& p, std::span<const int> compared,
               std::span<const double> vsig, const OwnSteps& own,
-              std::span<const std::uint32_t> active, int L, std::span<int> bins);
+              std::span<const std::uint32_t> active, int L, std::span<int> bins,
+              const KeptNeighbourhoods* kept);
   void scatter_from_ghosts(const Octree& tree, const Particles& p, const ParticleSteps& steps,
                            const GhostSteps& ghosts, std::span<const int> gathered,
                            std::span<const double> vsig, Tick ti, int L, std::span<int> bins,
@@ -72,7 +79,11 @@ class TimestepLimiter {
   std::vector<int> slot_;  // position of each particle in the active list, -1 if inactive
   int highest_ = 0;        // largest bin compared with, over owned and ghosts
   double wakes_by_vsig_ = 0.0;  // 2^L times the smallest signal velocity, owned and ghosts
-  std::vector<std::vector<std::uint32_t>> neighbours_;  // of each active particle, reused
+  double searched_share_ = 1.0;
+  // The neighbourhoods (i included) of the active particles whose scatter pass acts (scatters_),
+  // unless `kept` holds them; reused.
+  std::vector<std::vector<std::uint32_t>> neighbours_;
+  std::vector<std::uint8_t> scatters_;
 };
 
 }  // namespace psph
