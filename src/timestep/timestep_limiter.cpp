@@ -172,7 +172,8 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
     if (scatters_[k] == 0) continue;
     const std::uint32_t i = active[k];
     const bool held = kept && kept->holds(i);
-    for (const std::uint32_t j : held ? kept->of(i) : std::span<const std::uint32_t>(neighbours_[k]))
+    const std::span<const std::uint32_t> n = held ? kept->of(i) : neighbours_[k];
+    for (const std::uint32_t j : n)
       if (j != i) scatter(i, gathered[i], j);
   }
   scatter_from_ghosts(tree, p, steps, ghosts, gathered, vsig, ti, L, bins, wake);

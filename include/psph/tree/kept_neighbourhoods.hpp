@@ -56,7 +56,8 @@ inline void KeptNeighbourhoods::clear() {
 
 inline void KeptNeighbourhoods::record(std::uint32_t i, const NeighbourList& list) {
   const auto k = static_cast<std::size_t>(slot_[i]);
-  lists_[k].assign(list.index.begin(), list.index.begin() + static_cast<std::ptrdiff_t>(list.size()));
+  const auto end = list.index.begin() + static_cast<std::ptrdiff_t>(list.size());
+  lists_[k].assign(list.index.begin(), end);
   recorded_[k] = 1;
 }
 
