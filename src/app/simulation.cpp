@@ -267,14 +267,11 @@ void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub
 
 // Hydro forces of the gas particles `owned` (with gas), then gravity of those and of the
 // collisionless particles `collisionless`, with the mesh's field of every particle at the end of
-// a PM step (every particle is active there). Where the limiter reads most neighbourhoods (a
-// blast, not a shock tube), the force loop keeps them for it (start_gas_steps), 4 bytes per
-// neighbour of each active particle: only with at most half of the particles active, so that the
-// lists (~280 bytes a particle with 48 neighbours) never add more than a fraction of the particle
-// arrays to the run's peak memory (with all particles active, the Sod run's peak rose by 18 MB).
+// a PM step (every particle is active there). The force loop keeps its neighbourhoods for the
+// limiter of start_gas_steps when the stepper asks for them (keeps_force_neighbourhoods).
 void Simulation::force_phase(const std::vector<std::uint32_t>& owned,
                              const std::vector<std::uint32_t>& collisionless) {
-  if (stepper_.limiter_reads_neighbourhoods() && 2 * owned.size() <= domain_.owned())
+  if (stepper_.keeps_force_neighbourhoods(owned.size(), domain_.owned()))
     kept_.keep_for(owned, p_.size());
   else
     kept_.clear();

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "psph/hydro/parallel_threshold.hpp"
+#include "psph/tree/kept_neighbourhoods.hpp"
 #include "psph/tree/symmetric_neighbourhoods.hpp"
 
 namespace psph {
@@ -97,7 +98,6 @@ void TimestepLimiter::gather(const Octree& tree, const Particles& p, std::span<c
   std::vector<std::uint32_t> searched;
   scatters_.assign(active.size(), 0);
   for (std::size_t k = 0; k < active.size(); ++k) {
-    neighbours_[k].clear();
     if (requested[k] - L > range.lowest || requested[k] + L < range.highest ||
         requested[k] > lowest_own || vsig[active[k]] > wakes_by_vsig_)
       searched.push_back(active[k]);
@@ -172,8 +172,8 @@ std::vector<WakeUp> TimestepLimiter::apply(const Octree& tree, const Particles& 
     if (scatters_[k] == 0) continue;
     const std::uint32_t i = active[k];
     const bool held = kept && kept->holds(i);
-    const std::span<const std::uint32_t> n = held ? kept->of(i) : neighbours_[k];
-    for (const std::uint32_t j : n)
+    const std::span<const std::uint32_t> neighbourhood = held ? kept->of(i) : neighbours_[k];
+    for (const std::uint32_t j : neighbourhood)
       if (j != i) scatter(i, gathered[i], j);
   }
   scatter_from_ghosts(tree, p, steps, ghosts, gathered, vsig, ti, L, bins, wake);

@@ -21,9 +21,9 @@
 #include "psph/hydro/parallel_threshold.hpp"
 #include "psph/hydro/viscosity_switch.hpp"
 #include "psph/kernels/kernel.hpp"
+#include "psph/tree/kept_neighbourhoods.hpp"
 #include "psph/tree/neighbour_block.hpp"
 #include "psph/tree/octree.hpp"
-#include "psph/tree/kept_neighbourhoods.hpp"
 #include "psph/tree/symmetric_neighbourhoods.hpp"
 
 namespace psph {

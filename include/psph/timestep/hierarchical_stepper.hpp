@@ -71,10 +71,15 @@ class HierarchicalStepper {
   // earlier of their next step end and other_end (the collisionless particles'); returns the time
   // step taken.
   double drift_to_next(Particles& p, HydroSolver& hydro, Tick other_end = Timeline::ticks);
-  // Whether the limiter reads most active particles' neighbourhoods (at the last start_steps):
-  // then the force loop's are worth keeping for it.
-  bool limiter_reads_neighbourhoods() const {
-    return cfg_.individual && cfg_.limiter && limiter_.searched_share() >= 0.5;
+  // Whether the force loop over `active` of `owned` particles should keep its neighbourhoods
+  // for the limiter of the next start_steps: where the limiter read most active particles'
+  // neighbourhoods at its last call (a blast, not a shock tube), and with at most half of the
+  // particles active, so that the lists (4 bytes a neighbour, ~280 bytes a particle with 48
+  // neighbours) add at most a fraction of the particle arrays to the peak memory (with every
+  // particle active the Sod run's peak rose by 18 MB).
+  bool keeps_force_neighbourhoods(std::size_t active, std::size_t owned) const {
+    return cfg_.individual && cfg_.limiter && limiter_.searched_share() >= 0.5 &&
+           2 * active <= owned;
   }
   // The particles woken by the last start_steps() (their step was cut short).
   const std::vector<std::uint32_t>& woken() const { return woken_; }

@@ -14,10 +14,11 @@
 #include "psph/timestep/ghost_steps.hpp"
 #include "psph/timestep/particle_steps.hpp"
 #include "psph/timestep/timeline.hpp"
-#include "psph/tree/kept_neighbourhoods.hpp"
 #include "psph/tree/octree.hpp"
 
 namespace psph {
+
+class KeptNeighbourhoods;
 
 // Inactive particle `particle` must end its current step at tick `end` (earlier than planned).
 struct WakeUp {

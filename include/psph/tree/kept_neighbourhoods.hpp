@@ -48,8 +48,7 @@ inline void KeptNeighbourhoods::keep_for(std::span<const std::uint32_t> which, s
 }
 
 inline void KeptNeighbourhoods::clear() {
-  for (const std::uint32_t i : kept_)
-    if (i < slot_.size()) slot_[i] = -1;
+  for (const std::uint32_t i : kept_) slot_[i] = -1;
   kept_.clear();
   recorded_.clear();
 }
