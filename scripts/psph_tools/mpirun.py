@@ -22,7 +22,7 @@ def mpirun_flags(ranks):
 
 def mpirun_command(ranks, command, direct_single_rank=False):
     """command under mpirun on ranks processes; with direct_single_rank, one rank runs command
-    itself (psph runs as an MPI singleton)."""
+    itself (psph then runs without MPI)."""
     if direct_single_rank and ranks == 1:
         return list(command)
     return ["mpirun", *mpirun_flags(ranks), "-np", str(ranks), *command]

@@ -1,4 +1,4 @@
-// psph: the command line. Parses options, starts MPI, runs a parameter file, and turns errors
+// psph: the command line. Parses options, starts MPI (if mpirun or srun launched it), runs a parameter file, and turns errors
 // into one printed line and an exit status: 0 finished, 2 bad input, 3 failed run (or out of
 // memory), 4 stopped by SIGTERM/SIGINT/SIGUSR1 after writing a restart set (resubmit with -r),
 // 5 ended at once by a second SIGTERM/SIGINT (restart_signals.hpp), 1 internal error.
@@ -69,6 +69,6 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const psph::MpiSession mpi(argc, argv);
+  const psph::MpiSession mpi(argc, argv, psph::MpiSession::Start::when_launched);
   return run_guarded(opt, mpi);
 }

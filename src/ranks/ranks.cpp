@@ -23,7 +23,9 @@ void free_communicator(MPI_Comm* comm) {
 
 }  // namespace
 
-Ranks::Ranks(MPI_Comm comm) : comm_(std::make_shared<MPI_Comm>(comm)) {
+Ranks::Ranks(MPI_Comm comm) {
+  if (comm == MPI_COMM_NULL) return;  // the single process without MPI
+  comm_ = std::make_shared<MPI_Comm>(comm);
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &size_);
 }

@@ -86,8 +86,11 @@ def prepare(workdir, ic):
     return workdir
 
 
-def start(workdir, ranks, env=None):
-    command = mpirun_command(ranks, [str(psph_binary()), "run.param"], direct_single_rank=True)
+def start(workdir, ranks, env=None, direct_single_rank=True):
+    """ranks psph processes under mpirun; one rank runs psph itself unless direct_single_rank is
+    False (psph started without mpirun makes no MPI call, so it opens no MPI-IO file)."""
+    command = mpirun_command(ranks, [str(psph_binary()), "run.param"],
+                             direct_single_rank=direct_single_rank)
     return subprocess.Popen(command, cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True, env=dict(env or os.environ, OMP_NUM_THREADS="1"))
 
@@ -105,7 +108,7 @@ def finish(proc, context):
 
 def rank_pids(proc, ranks):
     """The process IDs of a job's psph ranks: proc itself, or the psph children of mpirun."""
-    if ranks == 1:
+    if proc.args[0] != "mpirun":
         return [proc.pid]
     deadline = time.monotonic() + 10
     while time.monotonic() < deadline:
@@ -165,25 +168,27 @@ def test_jobs_side_by_side_writing_the_same_names_all_finish(tmp_path, small_ic,
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
 def test_second_signal_ends_a_run_stuck_in_a_write(tmp_path, small_ic, sig):
     """The user's environment forces OMPIO and its semaphore component back on, and the first
-    snapshot's semaphore is locked: psph blocks inside the write. The first signal only asks for
-    a restart set at the next step boundary (which never comes); the second ends the run within
-    FORCED_STOP_S with exit status 5 and one line naming the signal."""
+    snapshot's semaphore is locked: psph (one rank under mpirun, so that it writes through MPI-IO)
+    blocks inside the write. The first signal to the rank only asks for a restart set at the next
+    step boundary (which never comes); the second ends the run within FORCED_STOP_S with exit
+    status 5 and one line naming the signal."""
     workdir = prepare(tmp_path / "stuck", small_ic)
     env = dict(os.environ, OMPI_MCA_io="ompio", OMPI_MCA_sharedfp="sm")
     with locked_semaphores() as lock:
-        proc = start(workdir, 1, env)
-        lock(own_names(proc.pid)[:1])
-        temporary = workdir / "out" / own_names(proc.pid)[0]
+        proc = start(workdir, 1, env, direct_single_rank=False)
+        (rank,) = rank_pids(proc, 1)
+        lock(own_names(rank)[:1])
+        temporary = workdir / "out" / own_names(rank)[0]
         deadline = time.monotonic() + RUN_TIMEOUT_S
         while not temporary.exists() and proc.poll() is None and time.monotonic() < deadline:
             time.sleep(0.01)
         time.sleep(1.0)  # well inside the open by now: it waits on the semaphore
         try:
             assert proc.poll() is None, f"psph did not block in the write:\n{proc.communicate()[1]}"
-            proc.send_signal(sig)
+            os.kill(rank, sig)
             time.sleep(1.0)
             assert proc.poll() is None, "the first signal ended the run at once"
-            proc.send_signal(sig)
+            os.kill(rank, sig)
             sent = time.monotonic()
             _, err = proc.communicate(timeout=FORCED_STOP_S)
             assert time.monotonic() - sent < FORCED_STOP_S

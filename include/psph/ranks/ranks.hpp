@@ -21,7 +21,8 @@ namespace psph {
 class Ranks {
  public:
   Ranks() = default;              // one process, no MPI
-  explicit Ranks(MPI_Comm comm);  // every rank of comm; the caller keeps comm alive
+  // Every rank of comm (the caller keeps comm alive); MPI_COMM_NULL: one process, no MPI.
+  explicit Ranks(MPI_Comm comm);
 
   int rank() const { return rank_; }
   int size() const { return size_; }
