@@ -19,8 +19,9 @@ bool mpi_running() {
 }  // namespace
 
 bool launched_as_mpi_rank() {
-  constexpr std::array<const char*, 4> variables{"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK",
-                                                 "PMI_SIZE"};
+  constexpr std::array<const char*, 7> variables{
+      "OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "PMI_FD",
+      "MV2_COMM_WORLD_SIZE", "MPI_LOCALNRANKS"};
   for (const char* v : variables)
     if (std::getenv(v) != nullptr) return true;
   return false;

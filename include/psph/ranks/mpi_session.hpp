@@ -31,7 +31,7 @@ class MpiSession {
 };
 
 // Whether a process manager launched this process as an MPI rank (its environment variables:
-// Open MPI, PMIx, PMI-1/2 of MPICH's Hydra and Slurm).
+// Open MPI, PMIx, PMI-1/2 of MPICH's Hydra and Slurm, MVAPICH2, MPICH).
 bool launched_as_mpi_rank();
 
 // MPI_COMM_SELF, after starting MPI (as MpiSession would) if this process has not: for a part that
