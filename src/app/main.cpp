@@ -1,7 +1,8 @@
-// psph: the command line. Parses options, starts MPI (if mpirun or srun launched it), runs a parameter file, and turns errors
-// into one printed line and an exit status: 0 finished, 2 bad input, 3 failed run (or out of
-// memory), 4 stopped by SIGTERM/SIGINT/SIGUSR1 after writing a restart set (resubmit with -r),
-// 5 ended at once by a second SIGTERM/SIGINT (restart_signals.hpp), 1 internal error.
+// psph: the command line. Parses options, starts MPI (if mpirun or srun launched it), runs a
+// parameter file, and turns errors into one printed line and an exit status: 0 finished, 2 bad
+// input, 3 failed run (or out of memory), 4 stopped by SIGTERM/SIGINT/SIGUSR1 after writing a
+// restart set (resubmit with -r), 5 ended at once by a second SIGTERM/SIGINT
+// (restart_signals.hpp), 1 internal error.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
