@@ -1,6 +1,6 @@
 #include "psph/ranks/mpi_session.hpp"
 
-#include <array>
+#include <algorithm>
 #include <cstdlib>
 
 #include "psph/ranks/mpi_io_components.hpp"
@@ -19,12 +19,8 @@ bool mpi_running() {
 }  // namespace
 
 bool launched_as_mpi_rank() {
-  constexpr std::array<const char*, 7> variables{
-      "OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "PMI_FD",
-      "MV2_COMM_WORLD_SIZE", "MPI_LOCALNRANKS"};
-  for (const char* v : variables)
-    if (std::getenv(v) != nullptr) return true;
-  return false;
+  return std::any_of(launcher_variables.begin(), launcher_variables.end(),
+                     [](const char* v) { return std::getenv(v) != nullptr; });
 }
 
 MpiSession::MpiSession(int& argc, char**& argv, Start start) {

@@ -9,6 +9,8 @@
 // the PM mesh and of the power spectra) start MPI then, through self_communicator().
 #include <mpi.h>
 
+#include <array>
+
 namespace psph {
 
 class MpiSession {
@@ -30,8 +32,13 @@ class MpiSession {
   int rank_ = 0;
 };
 
-// Whether a process manager launched this process as an MPI rank (its environment variables:
-// Open MPI, PMIx, PMI-1/2 of MPICH's Hydra and Slurm, MVAPICH2, MPICH).
+// The environment variables a process manager sets for its ranks: Open MPI, PMIx, PMI-1/2 of
+// MPICH's Hydra and Slurm, MVAPICH2, MPICH.
+inline constexpr std::array<const char*, 7> launcher_variables{
+    "OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "PMI_FD",
+    "MV2_COMM_WORLD_SIZE", "MPI_LOCALNRANKS"};
+
+// Whether a process manager launched this process as an MPI rank: one of launcher_variables set.
 bool launched_as_mpi_rank();
 
 // MPI_COMM_SELF, after starting MPI (as MpiSession would) if this process has not: for a part that
