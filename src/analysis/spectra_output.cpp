@@ -5,7 +5,6 @@
 #include "psph/analysis/grid_deposition.hpp"
 #include "psph/core/error.hpp"
 #include "psph/io/hdf5_write.hpp"
-#include "psph/ranks/mpi_session.hpp"
 
 namespace psph {
 
@@ -44,9 +43,8 @@ void write_snapshot_spectra(const fs::path& snapshot, const Particles& p, const 
                             KernelType kernel, int n, double time, const Domain& domain) {
   domain.collectively([&] { check_deposition(p, domain.owned(), box); });
   domain.collectively([&] {
-    // the FFT needs a communicator, also in a run without MPI (mpi_session.hpp)
-    const MPI_Comm comm = domain.comm() != MPI_COMM_NULL ? domain.comm() : self_communicator();
-    const PowerSpectra s = power_spectra(p, domain.owned(), box, kernel, n, comm, domain);
+    const PowerSpectra s =
+        power_spectra(p, domain.owned(), box, kernel, n, domain.ranks().communicator(), domain);
     if (domain.is_root())
       write_spectra_file(spectra_file_name(snapshot), s, time, kernel_name(kernel));
   });

@@ -12,7 +12,6 @@
 #include "psph/gravity/target_boxes.hpp"
 #include "psph/gravity/tree_import.hpp"
 #include "psph/gravity/tree_pm.hpp"  // pm_settings
-#include "psph/ranks/mpi_session.hpp"
 
 namespace psph::gravity {
 
@@ -20,7 +19,7 @@ SelfGravity::SelfGravity(const GravityConfig& config, const Box& box, const Rank
     : config_(config), box_(box), ranks_(ranks) {
   if (box.periodic)
     mesh_ = std::make_unique<PmMesh>(pm_settings(config.tree_pm, box.size[0]),
-                                     ranks.size() > 1 ? ranks.comm() : self_communicator());
+                                     ranks.communicator());
 }
 
 SelfGravity::~SelfGravity() = default;

@@ -9,6 +9,12 @@ namespace psph {
 
 namespace {
 
+// MPI_Init after the choice of the MPI-IO components (mpi_io_components.hpp).
+void start_mpi(int* argc, char*** argv) {
+  choose_mpi_io_components();
+  MPI_Init(argc, argv);
+}
+
 bool mpi_running() {
   int initialized = 0, finalized = 0;
   MPI_Initialized(&initialized);
@@ -25,8 +31,7 @@ bool launched_as_mpi_rank() {
 
 MpiSession::MpiSession(int& argc, char**& argv, Start start) {
   if (start == Start::when_launched && !launched_as_mpi_rank()) return;
-  choose_mpi_io_components();
-  MPI_Init(&argc, &argv);
+  start_mpi(&argc, &argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   started_ = true;
 }
@@ -36,10 +41,7 @@ MpiSession::~MpiSession() {
 }
 
 MPI_Comm self_communicator() {
-  if (!mpi_running()) {
-    choose_mpi_io_components();
-    MPI_Init(nullptr, nullptr);
-  }
+  if (!mpi_running()) start_mpi(nullptr, nullptr);
   return MPI_COMM_SELF;
 }
 

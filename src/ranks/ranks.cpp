@@ -7,6 +7,7 @@
 #include <string>
 
 #include "psph/core/error.hpp"
+#include "psph/ranks/mpi_session.hpp"
 
 namespace psph {
 
@@ -29,6 +30,8 @@ Ranks::Ranks(MPI_Comm comm) {
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &size_);
 }
+
+MPI_Comm Ranks::communicator() const { return size_ > 1 ? comm() : self_communicator(); }
 
 void Ranks::all_or_none(const std::function<void()>& step) const {
   if (size_ == 1) return step();

@@ -55,9 +55,11 @@ def psph_binary():
 RUN_TIMEOUT_S = 1200
 
 
-def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params):
+def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, env=None,
+              under_mpirun=False, **params):
     """Run psph on `ic` with the given parameters (Key=value) in workdir; returns the output dir
-    (its standard output is kept in workdir/psph.out).
+    (its standard output is kept in workdir/psph.out). One rank runs psph itself (without MPI)
+    unless under_mpirun; env: extra environment variables.
 
     Raises AssertionError with psph's stderr if the run fails or is not done within timeout
     seconds (then it is killed).
@@ -72,8 +74,8 @@ def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params):
     param_file = workdir / "run.param"
     param_file.write_text("\n".join(lines) + "\n")
     cmd = [str(psph_binary()), str(param_file)]
-    cmd = mpirun_command(ranks, cmd, direct_single_rank=True)
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    cmd = mpirun_command(ranks, cmd, direct_single_rank=not under_mpirun)
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), **(env or {}))
     try:
         result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env,
                                 timeout=timeout)
@@ -86,8 +88,8 @@ def _run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params):
 
 @pytest.fixture(scope="session")
 def run_psph():
-    """Factory fixture: run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, **params)
-    -> output directory."""
+    """Factory fixture: run_psph(workdir, ic, ranks=1, threads=1, timeout=RUN_TIMEOUT_S, env=None,
+    under_mpirun=False, **params) -> output directory."""
     return _run_psph
 
 

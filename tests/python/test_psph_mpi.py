@@ -6,14 +6,8 @@ another order: each differs by a few ulp, and after the run every field and cons
 agree with the serial run to 1e-10 relative (measured ~1e-13 here), far below the O(1 / N_ngb)
 error of a missing or stale ghost.
 """
-import os
-import subprocess
-
 import pytest
-from conftest import psph_binary
 from test_psph_run import perturbed_bcc_ic
-
-from psph_tools.mpirun import mpirun_command
 
 from psph_tools.rank_comparison import compare_runs
 
@@ -33,32 +27,20 @@ def test_ranks_reproduce_serial_run(tmp_path, run_psph, ranks):
     assert len(open(serial / "conservation.txt").readlines()) > 3
 
 
-def test_one_process_without_mpirun_runs_without_mpi(tmp_path):
+def test_one_process_without_mpirun_runs_without_mpi(tmp_path, run_psph):
     """psph started without a process manager makes no MPI call (mpi_session.hpp): an Open MPI
     point-to-point component that does not exist, which stops MPI_Init, does not stop it, and
     its snapshot and conservation log are bitwise those of the same run as one rank under
     mpirun (where MPI starts)."""
     ic = tmp_path / "ic.hdf5"
     perturbed_bcc_ic(ic)
-    outputs = {}
-    for name, launched in (("direct", False), ("mpirun", True)):
-        workdir = tmp_path / name
-        workdir.mkdir()
-        lines = [f"InitCondFile {ic}", "OutputDir out", "TimeMax 0.01", "UnitLength_in_cm 1",
-                 "UnitMass_in_g 1", "UnitVelocity_in_cm_per_s 1"]
-        (workdir / "run.param").write_text("\n".join(lines) + "\n")
-        command = [str(psph_binary()), "run.param"]
-        env = dict(os.environ, OMP_NUM_THREADS="1")
-        if launched:
-            command = mpirun_command(1, command)
-        else:
-            env["OMPI_MCA_pml"] = "psph_no_such_component"
-        result = subprocess.run(command, cwd=workdir, capture_output=True, text=True, env=env,
-                                timeout=300)
-        assert result.returncode == 0, f"{name}: psph failed ({result.returncode}):\n{result.stderr}"
-        outputs[name] = workdir / "out"
-    fields, totals = compare_runs(outputs["mpirun"], outputs["direct"], "snapshot_001.hdf5")
+    params = dict(TimeMax=0.01, UnitLength_in_cm=1, UnitMass_in_g=1, UnitVelocity_in_cm_per_s=1)
+    (tmp_path / "direct").mkdir()
+    (tmp_path / "mpirun").mkdir()
+    direct = run_psph(tmp_path / "direct", ic, env={"OMPI_MCA_pml": "psph_no_such_component"},
+                      **params)
+    launched = run_psph(tmp_path / "mpirun", ic, under_mpirun=True, **params)
+    fields, totals = compare_runs(launched, direct, "snapshot_001.hdf5")
     for what, difference in (fields | totals).items():
         assert difference == 0.0, what
-    assert (outputs["direct"] / "conservation.txt").read_bytes() == \
-        (outputs["mpirun"] / "conservation.txt").read_bytes()
+    assert (direct / "conservation.txt").read_bytes() == (launched / "conservation.txt").read_bytes()

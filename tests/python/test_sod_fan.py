@@ -6,26 +6,22 @@ support H smooths a kink over ~H, so the L1 error of the region goes as H ~ 1 / 
 order. The fan's share, as docs/sod.md's peer comparison measures it: sum over the particles
 with 0.5 < x < 1.0 of |v_x - v_x,exact|, divided by the particles of the L1 window 0.5 < x < 1.5.
 Measured with params/sod.param (pressure-entropy, the make_sod.py --kernel-consistent-u
-lattices; 2026-12-25): FAN_MEASURED below, local orders ORDERS_MEASURED between neighbouring
-sizes. The peer (SWIFT's pressure-entropy scheme) has 0.0084 at n_left 24 on its run of this
+lattices; 2026-12-25): 0.0219, 0.0152, 0.0115, 0.0081 at n_left 8, 12, 16, 24 (full tubes), local
+orders 0.90, 0.97, 0.87 between neighbouring sizes (docs/sod.md). The peer (SWIFT's pressure-entropy scheme) has 0.0084 at n_left 24 on its run of this
 tube (its snapshot written at t = 0.2, docs/sod.md); carried by first order that is
 0.0084 * 24 / n_left, the bound at each size here.
 
 Two runs, 2304 particles (n_left 8) and 4608 (n_left 16 on the 0.25 cross-section, whose planar
 flow is the full tube's per particle, test_sod_cross_section.py): a few seconds.
 """
-import numpy as np
 import pytest
 
 from psph_tools.param_file import physics_parameters
-from psph_tools.riemann import sod_tube_exact
 from psph_tools.snapshot import load_snapshot
-from psph_tools.sod import WINDOW, sod_fields
+from psph_tools.sod import l1_errors, sod_fields
 
 GAMMA = 5.0 / 3.0
 PEER_FAN_AT_24 = 0.0084   # the peer's fan share of L1(v_x) at n_left 24 (module docstring)
-FAN_MEASURED = {8: 0.0219, 12: 0.0152, 16: 0.0115, 24: 0.0081}  # n_left: share (full tube)
-ORDERS_MEASURED = (0.90, 0.97, 0.87)  # 8-12, 12-16, 16-24
 # First order expected; the measured local orders fall 0.03-0.13 below it (the sizes are not quite
 # asymptotic), so a fan that converges at less than 0.8 between n_left 8 and 16 has changed.
 MIN_ORDER = 0.8
@@ -33,12 +29,12 @@ SIZES = {8: 0.5, 16: 0.25}  # n_left: cross-section
 
 
 def fan_share(snap, fan=(0.5, 1.0)):
-    """The fan's share of L1(v_x) (module docstring)."""
-    x, (_, v_x, _) = sod_fields(snap, GAMMA)
-    window = (x > WINDOW[0]) & (x < WINDOW[1])
-    in_fan = (x > fan[0]) & (x < fan[1])
-    error = np.abs(v_x[in_fan] - sod_tube_exact(x[in_fan], snap.time, GAMMA)[1])
-    return float(error.sum() / np.count_nonzero(window))
+    """The fan's share of L1(v_x) (module docstring): its L1 over its own particles, weighted by
+    their share of the window's."""
+    x, fields = sod_fields(snap, GAMMA)
+    (_, fan_v_x, _), in_fan = l1_errors(x, fields, snap.time, GAMMA, window=fan)
+    _, in_window = l1_errors(x, fields, snap.time, GAMMA)
+    return fan_v_x * in_fan / in_window
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,8 @@
 // process started without one makes no MPI call (its Ranks are the MPI-free single process), which
 // saves Open MPI's start-up and the ~12 MB of resident memory MPI_Init costs
 // (docs/performance.md, "Memory"); the parts that need a communicator all the same (the FFTs of
-// the PM mesh and of the power spectra) start MPI then, through self_communicator().
+// the PM mesh and of the power spectra, Ranks::communicator()) start MPI then, through
+// self_communicator().
 #include <mpi.h>
 
 #include <array>

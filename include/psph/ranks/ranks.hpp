@@ -30,6 +30,10 @@ class Ranks {
   // The communicator, MPI_COMM_NULL for a single process without MPI (for HDF5's and FFTW's
   // MPI drivers, which take it).
   MPI_Comm comm() const { return comm_ ? *comm_ : MPI_COMM_NULL; }
+  // The communicator for a library that needs one even on one process (FFTW's MPI interface:
+  // the PM mesh, the power spectra): comm() on several ranks, else MPI_COMM_SELF, starting MPI
+  // first in a process that runs without it (mpi_session.hpp).
+  MPI_Comm communicator() const;
 
   // Runs step on every rank. If it throws on any rank, every rank throws the exception of the
   // lowest failing rank: InputError, RunError or std::bad_alloc as such, anything else as
