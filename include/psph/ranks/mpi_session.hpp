@@ -4,7 +4,7 @@
 //
 // psph's main starts MPI only when a process manager (mpirun, srun, Hydra) launched it. A single
 // process started without one makes no MPI call (its Ranks are the MPI-free single process), which
-// saves Open MPI's start-up and the ~12 MB of resident memory MPI_Init costs
+// saves Open MPI's start-up and the ~10 MB of resident memory MPI_Init costs
 // (docs/performance.md, "Memory"); the parts that need a communicator all the same (the FFTs of
 // the PM mesh and of the power spectra, Ranks::communicator()) start MPI then, through
 // self_communicator().
