@@ -108,8 +108,9 @@ double HierarchicalStepper::drift_to_next(Particles& p, HydroSolver& hydro, Tick
   const Tick mine = std::min(steps_.next_end(), other_end);
   const Tick next = static_cast<Tick>(reductions_->min(static_cast<double>(mine)));
   const double dt = timeline_.duration(now_, next);
-  drift(p, dt, box_, evolved_);
-  hydro.predict(p, first_indices(p.size()), dt);
+  drift(p, dt, box_);
+  if (const std::size_t bad = hydro.predict(p, first_indices(p.size()), dt); bad < p.size())
+    throw predicted_thermal_error(p, static_cast<std::uint32_t>(bad), evolved_, dt);
   now_ = next;
   return dt;
 }
@@ -132,7 +133,7 @@ void HierarchicalStepper::finish_steps(Particles& p, HydroSolver& hydro,
                                        std::span<const std::uint32_t> active) {
   half_kicks(p, active, half_steps(steps_, timeline_, active), evolved_, viscosity_);
   synchronize_predicted(p, active, evolved_);
-  hydro.predict(p, active, 0.0);
+  hydro.predict(p, active, 0.0);  // a re-expression: cannot fail
 }
 
 }  // namespace psph

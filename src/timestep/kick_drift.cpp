@@ -32,18 +32,19 @@ RunError non_positive_thermal(const Particles& p, std::uint32_t i, std::string_v
       kicked_power(old_value, p.dthermal_dt[i], dt, e), power(old_value, e), p.dthermal_dt[i], dt));
 }
 
-// Advances field[i]^e by rate[i] * dt_of(k) for i = index(k), k < n (e = evolved.kick_exponent);
-// returns the first position k whose result would be <= 0 (n if none), leaving it unchanged.
+// Advances field[i]^e by rate[i] * dt[k] for i = active[k] (e = evolved.kick_exponent); returns
+// the first position k whose result would be <= 0 (active.size() if none), leaving it unchanged.
 // A zero rate leaves the field as it is (a cold medium at rest: no power taken and undone).
-template <class Index, class StepOf>
 std::int64_t advance_thermal(std::vector<double>& field, const std::vector<double>& rate,
-                             double e, std::int64_t n, Index index, StepOf dt_of) {
+                             double e, std::span<const std::uint32_t> active,
+                             std::span<const double> dt) {
+  const auto n = static_cast<std::int64_t>(active.size());
   std::int64_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (n >= min_parallel_particles)
   for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = index(k);
+    const std::uint32_t i = active[k];
     if (rate[i] == 0.0) continue;
-    const double next = kicked_power(field[i], rate[i], dt_of(k), e);
+    const double next = kicked_power(field[i], rate[i], dt[k], e);
     if (next > 0.0) field[i] = power(next, 1.0 / e);
     else bad = std::min(bad, k);
   }
@@ -59,30 +60,23 @@ void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const d
   for (std::int64_t k = 0; k < n; ++k)
     for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt[k];
   std::vector<double>& thermal = evolved.of(p);
-  const auto at = [active](std::int64_t k) { return active[k]; };
-  const auto step = [dt](std::int64_t k) { return dt[k]; };
-  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, evolved.kick_exponent, n, at, step); bad < n)
+  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, evolved.kick_exponent, active, dt); bad < n)
     throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt[bad]);
 }
 
-void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved) {
+void drift(Particles& p, double dt, const Box& box) {
   const auto n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) {
       p.pos[a][i] = box.into_box(p.pos[a][i] + p.vel[a][i] * dt, a);
       p.vel_pred[a][i] += p.acc[a][i] * dt;
     }
-    // h ~ rho^(-1/3): the prediction for inactive particles, the first guess of the h solve
-    // (exp(0) = 1: a particle with div v = 0 keeps its h, without the exp)
-    if (p.div_v[i] != 0.0) p.h[i] *= std::exp(p.div_v[i] * dt / 3.0);
-  }
-  const auto identity = [](std::int64_t k) { return static_cast<std::uint32_t>(k); };
-  const auto step = [dt](std::int64_t) { return dt; };
-  if (const auto bad = advance_thermal(p.thermal_pred, p.dthermal_dt, evolved.kick_exponent, n,
-                                       identity, step); bad < n)
-    throw non_positive_thermal(p, static_cast<std::uint32_t>(bad), "drift (prediction)", evolved,
-                               p.thermal_pred[bad], dt);
+}
+
+RunError predicted_thermal_error(const Particles& p, std::uint32_t i, const EvolvedField& evolved,
+                                 double dt) {
+  return non_positive_thermal(p, i, "drift (prediction)", evolved, p.thermal_pred[i], dt);
 }
 
 void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "psph/core/error.hpp"
+#include "psph/hydro/hydro_solver.hpp"
 #include "global_kdk_step.hpp"
 #include "test_hydro_fixtures.hpp"
 
@@ -19,7 +21,7 @@ TEST(TimestepKickDrift, DriftWrapsIntoThePeriodicBox) {
   p.pos[0] = {0.95, 0.05}, p.pos[1] = {1.9, 0.1}, p.pos[2] = {2.9, 0.1};
   p.vel[0] = {1.0, -1.0}, p.vel[1] = {1.0, -1.0}, p.vel[2] = {1.0, -1.0};
   p.thermal_pred = {1.0, 1.0};
-  drift(p, 0.2, box, DensityVolume::evolved_field);
+  drift(p, 0.2, box);
   for (int a = 0; a < 3; ++a)
     for (int i = 0; i < 2; ++i) {
       EXPECT_GE(p.pos[a][i], 0.0);
@@ -57,10 +59,36 @@ TEST(TimestepKickDrift, KickNeverMakesTheThermalVariableNonPositive) {
   }
 }
 
+// A prediction that would make a thermal variable <= 0 reports the first such particle and
+// leaves its state unpredicted (the stepper then stops the run naming it), for a formulation
+// that advances u itself and for pressure-entropy, which advances x = m A^(1/gamma).
+TEST(TimestepKickDrift, PredictionNeverMakesTheThermalVariableNonPositive) {
+  for (const SphFormulation f : {SphFormulation::pressure_energy, SphFormulation::pressure_entropy}) {
+    HydroConfig cfg;
+    cfg.formulation = f;
+    const std::unique_ptr<HydroSolver> hydro = make_hydro_solver(cfg);
+    Particles p = make_gas(3);
+    p.mass = {1.0, 1.0, 1.0};
+    p.thermal_pred = {1.0, 1.0, 1.0};
+    p.y = {1.0, 1.0, 1.0};
+    hydro->update_weights(p, all_indices(p));
+    p.dthermal_dt = {-1.0, -30.0, -40.0};  // IDs 2 and 3 reach s < 0 over dt = 0.1
+    const Particles before = p;
+    EXPECT_EQ(hydro->predict(p, all_indices(p), 0.1), 1u);
+    for (const std::size_t i : {1, 2}) {
+      EXPECT_EQ(p.thermal_pred[i], before.thermal_pred[i]) << i;
+      EXPECT_EQ(p.weight[i], before.weight[i]) << i;
+    }
+    EXPECT_LT(p.thermal_pred[0], 1.0);
+    const std::string message = predicted_thermal_error(p, 1, evolved_field(cfg), 0.1).what();
+    EXPECT_NE(message.find("particle ID 2 "), std::string::npos) << message;
+  }
+}
+
 // Pressure-entropy kicks s = A^(1/gamma), in which its thermal energy x y^(gamma-1) / (gamma-1)
 // is linear at fixed y (formulation.hpp): a heating rate deposits rate * tau in s even when s
-// grows a hundredfold in one kick, two half kicks make one whole one, and the drift predicts
-// the same value. All to roundoff (a few ulps of pow).
+// grows a hundredfold in one kick, two half kicks make one whole one, and the prediction over
+// the same time gives the same value and the weight x = m s. All to roundoff (a few ulps of pow).
 TEST(TimestepKickDrift, PressureEntropyKicksTheWeightLinearly) {
   HydroConfig cfg;
   cfg.formulation = SphFormulation::pressure_entropy;
@@ -71,18 +99,22 @@ TEST(TimestepKickDrift, PressureEntropyKicksTheWeightLinearly) {
   p.entropy = {1e-6, 2.0};
   const double tau = 0.1;
   p.dthermal_dt = {100.0 * std::pow(1e-6, e) / tau, 0.5};  // s of ID 1 grows 101-fold
+  p.mass = {1.0, 3.0};
   p.thermal_pred = p.entropy;
+  const std::unique_ptr<HydroSolver> hydro = make_hydro_solver(cfg);
+  hydro->update_weights(p, all_indices(p));  // x = m s: what the prediction advances
   Particles halves = p;
   kick(p, all_indices(p), equal_steps(2, tau), evolved);
   for (int k = 0; k < 2; ++k)
     kick(halves, all_indices(halves), equal_steps(2, tau / 2), evolved);
-  drift(halves, tau, Box{{1.0, 1.0, 1.0}, false}, evolved);  // thermal_pred from the old values
+  ASSERT_EQ(hydro->predict(halves, all_indices(halves), tau), 2u);  // from the old values
   const double s0[2] = {std::pow(1e-6, e), std::pow(2.0, e)};
   for (int i = 0; i < 2; ++i) {
     const double s = s0[i] + p.dthermal_dt[i] * tau;
     EXPECT_NEAR(std::pow(p.entropy[i], e), s, 1e-14 * s) << i;
     EXPECT_NEAR(halves.entropy[i], p.entropy[i], 1e-14 * p.entropy[i]) << i;
     EXPECT_NEAR(halves.thermal_pred[i], p.entropy[i], 1e-14 * p.entropy[i]) << i;
+    EXPECT_NEAR(halves.weight[i], p.mass[i] * s, 1e-14 * p.mass[i] * s) << i;
   }
 }
 

@@ -215,7 +215,7 @@ TEST(TimestepLimiter, WakeUpGivesTheStateOfTheShorterStep) {
   const std::vector<std::uint32_t> one{0};
   half_kicks(p, one, half_steps(steps, t, one), evolved_field(cfg), cfg.viscosity);
   const Box box{{10.0, 10.0, 10.0}, true};
-  drift(p, 0.25, box, DensityVolume::evolved_field);
+  drift(p, 0.25, box);
   const WakeUp w{0, Timeline::ticks / 2};
   apply_wake_ups(p, steps, t, Timeline::ticks / 4, std::span(&w, 1), box,
                  DensityVolume::evolved_field);

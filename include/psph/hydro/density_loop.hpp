@@ -52,7 +52,8 @@ struct DensitySums {
 namespace density_detail {
 
 // Candidates are gathered out to this multiple of h (1.05^3 = 1.16 times the neighbours); h
-// rarely grows more than that in one step (drift() predicts it), else the list is re-gathered.
+// rarely grows more than that in one step (the prediction carries it,
+// kernel_sum_prediction.hpp), else the list is re-gathered.
 inline constexpr double search_margin = 1.05;
 
 }  // namespace density_detail

@@ -1,6 +1,7 @@
 #pragma once
 // The SPH hydrodynamics of Hopkins (2012): one run-time dispatch (make_hydro_solver) to a
 // template instantiation over formulation and kernel; virtual calls per loop, never per pair.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -32,10 +33,11 @@ class HydroSolver {
   virtual void forces(Particles& p, const Octree& tree, const Box& box,
                       std::span<const std::uint32_t> active,
                       KeptNeighbourhoods* keep = nullptr) = 0;
-  // Carries the density fields of the particles `which` over a drift of dt, or with dt = 0
-  // re-expresses them for a kicked thermal variable (kernel_sum_prediction.hpp). Call after
-  // drift() has predicted thermal_pred.
-  virtual void predict(Particles& p, std::span<const std::uint32_t> which, double dt) = 0;
+  // Carries h, thermal_pred, the weight and the density fields of the particles `which` over a
+  // drift of dt, or with dt = 0 re-expresses them for a kicked thermal variable
+  // (kernel_sum_prediction.hpp). Returns the position in `which` of the first particle whose
+  // thermal variable would become <= 0 (its prediction not made), which.size() if none.
+  virtual std::size_t predict(Particles& p, std::span<const std::uint32_t> which, double dt) = 0;
   // The weight x of the particles `which` from their thermal_pred, nothing else.
   virtual void update_weights(Particles& p, std::span<const std::uint32_t> which) = 0;
 };

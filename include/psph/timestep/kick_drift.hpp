@@ -6,12 +6,13 @@
 // their predictions at the current drift time, which the density and force loops read.
 // Invariant at synchronisation points: pred == kicked.
 // One global step dt:
-//   kick(dt/2) [v_n -> v_{n+1/2}], drift(dt) [x_{n+1}, pred = v_n + a_n dt],
-//   density + forces at t_{n+1}, kick(dt/2) [v_{n+1}], synchronize_predicted().
+//   kick(dt/2) [v_n -> v_{n+1/2}], drift(dt) [x_{n+1}, pred = v_n + a_n dt] and
+//   HydroSolver::predict(dt) [h, thermal_pred, kernel sums], density + forces at t_{n+1}, kick(dt/2) [v_{n+1}], synchronize_predicted().
 #include <cstdint>
 #include <span>
 
 #include "psph/core/box.hpp"
+#include "psph/core/error.hpp"
 #include "psph/core/particles.hpp"
 #include "psph/hydro/formulation.hpp"
 
@@ -23,11 +24,13 @@ namespace psph {
 void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const double> dt,
           const EvolvedField& evolved);
 
-// Every particle: pos += vel dt (wrapped into a periodic box), vel_pred += acc dt,
-// thermal_pred^e += dthermal_dt dt, and h scaled by exp(div_v dt / 3) (h ~ rho^(-1/3)): the
-// prediction for inactive particles and the first guess of the h solve. Throws RunError if a
-// predicted thermal variable becomes <= 0.
-void drift(Particles& p, double dt, const Box& box, const EvolvedField& evolved);
+// Every particle: pos += vel dt (wrapped into a periodic box), vel_pred += acc dt. The rest of
+// the prediction (h, thermal_pred, the kernel sums) is the hydro solver's (HydroSolver::predict).
+void drift(Particles& p, double dt, const Box& box);
+
+// The error of a prediction over dt that would make particle i's thermal variable <= 0.
+RunError predicted_thermal_error(const Particles& p, std::uint32_t i, const EvolvedField& evolved,
+                                 double dt);
 
 // vel_pred = vel and thermal_pred = the evolved variable, for the active particles.
 void synchronize_predicted(Particles& p, std::span<const std::uint32_t> active,
