@@ -256,12 +256,16 @@ void Simulation::density_phase(const std::vector<std::uint32_t>& owned, bool sub
         &p_.alpha};
     if (!sub_step) {
       domain_.update_ghosts<double>(fields);
-    } else {  // only the active particles changed
+      tree_.refresh_h(p_.h);
+    } else {  // only the active particles changed, and the ghosts of other ranks' ones
       std::vector<std::uint8_t> flags(domain_.owned(), 0);
       for (const std::uint32_t i : owned) flags[i] = 1;
       domain_.update_ghosts<double>(fields, flags);
+      std::vector<std::uint32_t> changed = owned;
+      for (std::size_t g = domain_.owned(); g < p_.size(); ++g)
+        changed.push_back(static_cast<std::uint32_t>(g));
+      tree_.refresh_h(p_.h, changed);
     }
-    tree_.refresh_h(p_.h);
   });
 }
 

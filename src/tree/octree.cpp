@@ -195,6 +195,26 @@ void Octree::refresh_h(std::span<const double> h) {
   for (auto i = static_cast<std::uint32_t>(nodes_.size()); i-- > 0;) refresh_node_h(i);
 }
 
+void Octree::refresh_h(std::span<const double> h, std::span<const std::uint32_t> changed) {
+  if (h.size() != order_.size())
+    throw std::invalid_argument("Octree::refresh_h: h has a different length than the tree");
+  std::vector<std::uint8_t> dirty(nodes_.size(), 0);
+  for (const std::uint32_t i : changed) dirty[leaf_of_[i]] = 1;
+  // As refresh_h(h): children before their parent; a parent is dirty if one of its children is.
+  for (auto i = static_cast<std::uint32_t>(nodes_.size()); i-- > 0;) {
+    const OctreeNode& node = nodes_[i];
+    if (node.leaf) {
+      if (!dirty[i]) continue;
+      for (std::uint32_t k = node.begin; k < node.end; ++k) h_[k] = h[order_[k]];
+    } else {
+      for (std::uint32_t c = i + 1; c < node.next && !dirty[i]; c = nodes_[c].next)
+        dirty[i] = dirty[c];
+      if (!dirty[i]) continue;
+    }
+    refresh_node_h(i);
+  }
+}
+
 // The largest h and the sphere box of node `index`: from its particles if a leaf, else from its
 // (already refreshed) children.
 void Octree::refresh_node_h(std::uint32_t index) {

@@ -401,6 +401,33 @@ TEST_P(OctreeCase, RefreshHUpdatesSymmetricSearch) {
   expect_queries_match(tree, s);
 }
 
+// A step's density loop changes the h of its active particles only: refreshing their leaves and
+// those leaves' ancestors must give every node the h_max and support spheres of a full refresh,
+// bit for bit (both take the same maxima in the same order).
+TEST_P(OctreeCase, RefreshOfTheChangedParticlesEqualsAFullRefresh) {
+  ParticleSet s = make_set(GetParam());
+  Octree full = build_tree(s, GetParam().leaf_size);
+  Octree partial = full;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::uint32_t> changed;
+  for (std::uint32_t i = 0; i < s.size(); ++i)
+    if (u(rng) < 0.03) {  // larger and smaller h than before
+      s.h[i] *= 0.3 + 2.0 * u(rng);
+      changed.push_back(i);
+    }
+  ASSERT_FALSE(changed.empty());
+  full.refresh_h(s.h);
+  partial.refresh_h(s.h, changed);
+  for (std::size_t i = 0; i < full.nodes().size(); ++i) {
+    ASSERT_EQ(partial.nodes()[i].h_max, full.nodes()[i].h_max) << "node " << i;
+    ASSERT_EQ(partial.spheres()[i].lo, full.spheres()[i].lo) << "node " << i;
+    ASSERT_EQ(partial.spheres()[i].hi, full.spheres()[i].hi) << "node " << i;
+  }
+  expect_nodes_consistent(partial, s);
+  expect_queries_match(partial, s);
+}
+
 // A steep gradient of h across the set (from 0.2 h0 at one corner of the box to 2.4 h0 < L_y / 2
 // at the opposite one, as in a collapsing cloud whose outskirts have the largest h): most nodes near
 // small-h targets hold a large h_max on their far side, the case where the symmetric gathers

@@ -38,6 +38,9 @@ class Octree {
   void relabel_in_tree_order();
   // Recompute the per-node maximum h after h changed (positions unchanged).
   void refresh_h(std::span<const double> h);
+  // The same after only the h of the particles `changed` changed: their leaves and those leaves'
+  // ancestors, with the same result as refresh_h(h).
+  void refresh_h(std::span<const double> h, std::span<const std::uint32_t> changed);
   // Moves the tree to new positions, h and masses of the particles it was built over (the same
   // arrays in the same order, e.g. after a drift): every node's bounding box, largest h and mass
   // moments are recomputed bottom-up from its particles (octree_refit.cpp), while which
