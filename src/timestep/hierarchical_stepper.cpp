@@ -109,8 +109,9 @@ double HierarchicalStepper::drift_to_next(Particles& p, HydroSolver& hydro, Tick
   const Tick next = static_cast<Tick>(reductions_->min(static_cast<double>(mine)));
   const double dt = timeline_.duration(now_, next);
   drift(p, dt, box_);
-  if (const std::size_t bad = hydro.predict(p, first_indices(p.size()), dt); bad < p.size())
-    throw predicted_thermal_error(p, static_cast<std::uint32_t>(bad), evolved_, dt);
+  const std::vector<std::uint32_t> all = first_indices(p.size());
+  if (const std::size_t bad = hydro.predict(p, all, dt); bad < all.size())
+    throw predicted_thermal_error(p, all[bad], evolved_, dt);
   now_ = next;
   return dt;
 }

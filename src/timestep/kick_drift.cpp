@@ -60,7 +60,8 @@ void kick(Particles& p, std::span<const std::uint32_t> active, std::span<const d
   for (std::int64_t k = 0; k < n; ++k)
     for (int a = 0; a < 3; ++a) p.vel[a][active[k]] += p.acc[a][active[k]] * dt[k];
   std::vector<double>& thermal = evolved.of(p);
-  if (const auto bad = advance_thermal(thermal, p.dthermal_dt, evolved.kick_exponent, active, dt); bad < n)
+  const auto bad = advance_thermal(thermal, p.dthermal_dt, evolved.kick_exponent, active, dt);
+  if (bad < n)
     throw non_positive_thermal(p, active[bad], "kick", evolved, thermal[active[bad]], dt[bad]);
 }
 

@@ -126,7 +126,7 @@ struct DensityVolume : FormulationThermodynamics<ThermalVariable::entropy> {
   static constexpr bool heating_needs_neighbour_sum = false;
   static constexpr bool kicks_weight = false;  // kicks A: E_th is linear in it
   static double weight(double m, double /*A*/, double /*gamma*/) { return m; }
-  // The drift's prediction of A_i (advance_kicked below).
+  // The drift's prediction of A_i (advance_kicked above).
   static bool advance_prediction(Particles& p, std::size_t i, double dt, double gamma) {
     return advance_kicked<DensityVolume>(p, i, dt, gamma);
   }
@@ -147,7 +147,7 @@ struct EnergyVolume : FormulationThermodynamics<ThermalVariable::energy> {
   static constexpr bool heating_needs_neighbour_sum = false;
   static constexpr bool kicks_weight = false;  // kicks u
   static double weight(double m, double u, double gamma) { return (gamma - 1.0) * m * u; }
-  // The drift's prediction of u_i and x_i (advance_kicked below).
+  // The drift's prediction of u_i and x_i (advance_kicked above).
   static bool advance_prediction(Particles& p, std::size_t i, double dt, double gamma) {
     return advance_kicked<EnergyVolume>(p, i, dt, gamma);
   }
@@ -163,10 +163,10 @@ struct EntropyVolume : FormulationThermodynamics<ThermalVariable::entropy> {
   // grows manyfold in one step by a fraction of the energy its rate carries (docs/equations.md).
   static constexpr bool kicks_weight = true;
   static double weight(double m, double A, double gamma) { return m * std::pow(A, 1.0 / gamma); }
-  // The drift's prediction: s_i = x_i / m_i + dthermal_dt dt, then x_i = m_i s_i and A_i = s_i^gamma.
-  // x_i holds the predicted s_i between kicks (the weight of the predicted A_i, which the
-  // density loop, the prediction and update_weights keep), so no power of A is taken and undone.
-  // False, with nothing changed, if s_i would be <= 0.
+  // The drift's prediction: s_i = x_i / m_i + dthermal_dt dt, then x_i = m_i s_i and
+  // A_i = s_i^gamma. x_i holds the predicted s_i between kicks (the weight of the predicted A_i,
+  // which the density loop, the prediction and update_weights keep), so no power of A is taken
+  // and undone. False, with nothing changed, if s_i would be <= 0.
   static bool advance_prediction(Particles& p, std::size_t i, double dt, double gamma) {
     const double s = p.weight[i] / p.mass[i] + p.dthermal_dt[i] * dt;
     if (!(s > 0.0)) return false;

@@ -22,8 +22,9 @@ class HydroSolver {
   // Density loop (density_loop.hpp) over the active particles: weight, h from the constraint
   // (starting from p.h), y, ytilde, gradh, density, num_ngb, pressure, sound_speed, div_v,
   // curl_v. Reads pos, mass, vel_pred, thermal_pred, and the weight of every other particle,
-  // which must describe its thermal_pred: predict() keeps it so; where thermal_pred changed
-  // otherwise (ghosts that received it), call update_weights() first. Throws RunError if h
+  // which must describe its thermal_pred: predict() keeps it so (and pressure-entropy's
+  // prediction advances it); where thermal_pred changed otherwise (ghosts that received it),
+  // call update_weights() first. Throws RunError if h
   // fails. Returns the largest radius of its neighbour searches (what a halo must cover).
   virtual double density(Particles& p, const Octree& tree, const Box& box,
                        std::span<const std::uint32_t> active) = 0;

@@ -6,8 +6,9 @@
 // their predictions at the current drift time, which the density and force loops read.
 // Invariant at synchronisation points: pred == kicked.
 // One global step dt:
-//   kick(dt/2) [v_n -> v_{n+1/2}], drift(dt) [x_{n+1}, pred = v_n + a_n dt] and
-//   HydroSolver::predict(dt) [h, thermal_pred, kernel sums], density + forces at t_{n+1}, kick(dt/2) [v_{n+1}], synchronize_predicted().
+//   kick(dt/2) [v_n -> v_{n+1/2}], drift(dt) [x_{n+1}, pred = v_n + a_n dt],
+//   HydroSolver::predict(dt) [h, thermal_pred, kernel sums], density + forces at t_{n+1},
+//   kick(dt/2) [v_{n+1}], synchronize_predicted().
 #include <cstdint>
 #include <span>
 

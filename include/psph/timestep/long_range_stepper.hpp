@@ -78,7 +78,7 @@ class LongRangeStepper {
   // vel_pred of gas particles synchronised at tick now inside the step: + acc_pm (t - t_mid).
   void predict(Particles& p, std::span<const std::uint32_t> which, const Timeline& timeline,
                Tick now) const;
-  // vel_pred += acc_pm dt for every particle of p (owned and ghosts, like drift() in kick_drift.hpp).
+  // vel_pred += acc_pm dt for every particle of p (owned and ghosts, like kick_drift.hpp's drift).
   void drift(Particles& p, double dt) const;
   // The long-range part of the collisionless velocities at tick now: v += acc_pm (t - t_mid).
   void add_to_velocities(Vec3Field& v, const Collisionless& c, const Timeline& timeline,
