@@ -359,7 +359,7 @@ void Simulation::inject_energy() {
 }
 
 // Density and forces of the active gas particles, forces of the active collisionless ones. The
-// inactive neighbours' kernel sums are their predictions at this time (kernel_sum_prediction.hpp),
+// inactive neighbours' kernel sums are their predictions at this time (state_prediction.hpp),
 // as in GADGET-2 and SWIFT; docs/architecture.md, "What a step costs".
 void Simulation::compute_forces(const std::vector<std::uint32_t>& active,
                                 const std::vector<std::uint32_t>& active_c) {

@@ -7,7 +7,7 @@
 #include "psph/hydro/density_loop.hpp"
 #include "psph/hydro/force_loop.hpp"
 #include "psph/hydro/formulation.hpp"
-#include "psph/hydro/kernel_sum_prediction.hpp"
+#include "psph/hydro/state_prediction.hpp"
 
 namespace psph {
 namespace {
@@ -26,7 +26,7 @@ class HydroSolverImpl final : public HydroSolver {
     force_loop<Form, K>(p, tree, cfg_, active, inputs_, input_state_, keep);
   }
   std::size_t predict(Particles& p, std::span<const std::uint32_t> which, double dt) override {
-    return predict_kernel_sums<Form>(p, which, dt, cfg_);
+    return predict_state<Form>(p, which, dt, cfg_);
   }
   void update_weights(Particles& p, std::span<const std::uint32_t> which) override {
     compute_weights<Form>(p, cfg_.gas().gamma, which);

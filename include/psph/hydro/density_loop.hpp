@@ -53,14 +53,14 @@ namespace density_detail {
 
 // Candidates are gathered out to this multiple of h (1.05^3 = 1.16 times the neighbours); h
 // rarely grows more than that in one step (the prediction carries it,
-// kernel_sum_prediction.hpp), else the list is re-gathered.
+// state_prediction.hpp), else the list is re-gathered.
 inline constexpr double search_margin = 1.05;
 
 }  // namespace density_detail
 
 // x_i of the particles `which` from their predicted thermal state. The density loop needs x_j of
 // every neighbour, active or not: it computes them for its own particles, and the kernel-sum
-// prediction keeps them for the rest (kernel_sum_prediction.hpp), so a step costs what its
+// prediction keeps them for the rest (state_prediction.hpp), so a step costs what its
 // active particles cost (HydroSolver::density says who must refresh what).
 template <class Form>
 void compute_weights(Particles& p, double gamma, std::span<const std::uint32_t> which) {

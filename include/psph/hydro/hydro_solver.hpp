@@ -36,7 +36,7 @@ class HydroSolver {
                       KeptNeighbourhoods* keep = nullptr) = 0;
   // Carries h, thermal_pred, the weight and the density fields of the particles `which` over a
   // drift of dt, or with dt = 0 re-expresses them for a kicked thermal variable
-  // (kernel_sum_prediction.hpp). Returns the position in `which` of the first particle whose
+  // (state_prediction.hpp). Returns the position in `which` of the first particle whose
   // thermal variable would become <= 0 (its prediction not made), which.size() if none.
   virtual std::size_t predict(Particles& p, std::span<const std::uint32_t> which, double dt) = 0;
   // The weight x of the particles `which` from their thermal_pred, nothing else.

@@ -41,7 +41,7 @@ bool predict_thermal(Particles& p, std::uint32_t i, double dt, double gamma) {
 // dt; returns the position in `which` of the first particle whose thermal variable would become
 // <= 0 (left unpredicted), which.size() if none.
 template <class Form>
-std::size_t predict_kernel_sums(Particles& p, std::span<const std::uint32_t> which, double dt,
+std::size_t predict_state(Particles& p, std::span<const std::uint32_t> which, double dt,
                                 const HydroConfig& cfg) {
   const auto n = static_cast<std::int64_t>(which.size());
   const GasLaw gas = cfg.gas();
