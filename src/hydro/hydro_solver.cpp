@@ -25,8 +25,9 @@ class HydroSolverImpl final : public HydroSolver {
               std::span<const std::uint32_t> active, KeptNeighbourhoods* keep) override {
     force_loop<Form, K>(p, tree, cfg_, active, inputs_, input_state_, keep);
   }
-  std::size_t predict(Particles& p, std::span<const std::uint32_t> which, double dt) override {
-    return predict_state<Form>(p, which, dt, cfg_);
+  std::size_t predict(Particles& p, double dt) override { return predict_state<Form>(p, dt, cfg_); }
+  void express_kicked(Particles& p, std::span<const std::uint32_t> which) override {
+    express_kicked_state<Form>(p, which, cfg_);
   }
   void update_weights(Particles& p, std::span<const std::uint32_t> which) override {
     compute_weights<Form>(p, cfg_.gas().gamma, which);

@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "psph/core/error.hpp"
-#include "psph/core/index_range.hpp"
 #include "psph/hydro/parallel_threshold.hpp"
 #include "psph/timestep/kick_drift.hpp"
 #include "psph/timestep/step_kicks.hpp"
@@ -109,9 +108,8 @@ double HierarchicalStepper::drift_to_next(Particles& p, HydroSolver& hydro, Tick
   const Tick next = static_cast<Tick>(reductions_->min(static_cast<double>(mine)));
   const double dt = timeline_.duration(now_, next);
   drift(p, dt, box_);
-  const std::vector<std::uint32_t> all = first_indices(p.size());
-  if (const std::size_t bad = hydro.predict(p, all, dt); bad < all.size())
-    throw predicted_thermal_error(p, all[bad], evolved_, dt);
+  if (const std::size_t bad = hydro.predict(p, dt); bad < p.size())
+    throw predicted_thermal_error(p, static_cast<std::uint32_t>(bad), evolved_, dt);
   now_ = next;
   return dt;
 }
@@ -134,7 +132,7 @@ void HierarchicalStepper::finish_steps(Particles& p, HydroSolver& hydro,
                                        std::span<const std::uint32_t> active) {
   half_kicks(p, active, half_steps(steps_, timeline_, active), evolved_, viscosity_);
   synchronize_predicted(p, active, evolved_);
-  hydro.predict(p, active, 0.0);  // a re-expression: cannot fail
+  hydro.express_kicked(p, active);
 }
 
 }  // namespace psph

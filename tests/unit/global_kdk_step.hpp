@@ -43,13 +43,13 @@ void kdk_step(Particles& p, const Box& box, const HydroConfig& cfg,
   kick(p, all, half, evolved);
   evolve_alpha(p, all, half, cfg.viscosity);
   drift(p, dt, box);
-  if (hydro->predict(p, all, dt) < all.size())
+  if (hydro->predict(p, dt) < p.size())
     throw std::runtime_error("kdk_step: a predicted thermal variable became <= 0");
   compute_forces();
   kick(p, all, half, evolved);
   evolve_alpha(p, all, half, cfg.viscosity);
   synchronize_predicted(p, all, evolved);
-  hydro->predict(p, all, 0.0);
+  hydro->express_kicked(p, all);
 }
 
 }  // namespace psph::test

@@ -80,7 +80,7 @@ class HydroStatePrediction : public testing::TestWithParam<Scheme> {
   Errors errors_after(double dt) const {
     Particles predicted = p0_;
     drift(predicted, dt, box_);
-    EXPECT_EQ(solver_->predict(predicted, all_indices(predicted), dt), predicted.size());
+    EXPECT_EQ(solver_->predict(predicted, dt), predicted.size());
     Particles exact = predicted;
     density(exact);
     return {difference(predicted, exact), difference(p0_, exact)};

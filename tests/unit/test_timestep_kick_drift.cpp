@@ -74,7 +74,7 @@ TEST(TimestepKickDrift, PredictionNeverMakesTheThermalVariableNonPositive) {
     hydro->update_weights(p, all_indices(p));
     p.dthermal_dt = {-1.0, -30.0, -40.0};  // IDs 2 and 3 reach s < 0 over dt = 0.1
     const Particles before = p;
-    EXPECT_EQ(hydro->predict(p, all_indices(p), 0.1), 1u);
+    EXPECT_EQ(hydro->predict(p, 0.1), 1u);
     for (const std::size_t i : {1, 2}) {
       EXPECT_EQ(p.thermal_pred[i], before.thermal_pred[i]) << i;
       EXPECT_EQ(p.weight[i], before.weight[i]) << i;
@@ -107,7 +107,7 @@ TEST(TimestepKickDrift, PressureEntropyKicksTheWeightLinearly) {
   kick(p, all_indices(p), equal_steps(2, tau), evolved);
   for (int k = 0; k < 2; ++k)
     kick(halves, all_indices(halves), equal_steps(2, tau / 2), evolved);
-  ASSERT_EQ(hydro->predict(halves, all_indices(halves), tau), 2u);  // from the old values
+  ASSERT_EQ(hydro->predict(halves, tau), 2u);  // from the old values
   const double s0[2] = {std::pow(1e-6, e), std::pow(2.0, e)};
   for (int i = 0; i < 2; ++i) {
     const double s = s0[i] + p.dthermal_dt[i] * tau;

@@ -25,9 +25,10 @@ struct ConservedTotals {
 // Local sums over this rank's particles (the caller reduces over ranks; potential stays 0 and
 // total = kinetic + thermal: the caller adds self-gravity's share) of the state at the
 // current drift time: the predicted velocity vel_pred (= vel at a synchronisation point) and the
-// density-loop fields (pressure, weight, y), which must describe thermal_pred: after density()
-// or HydroSolver::predict(). Particles [0, owned) (this rank's; ghosts follow them), summed in
-// fixed blocks that threads share, so the sums do not depend on the number of threads.
+// density-loop fields (pressure, weight, y), which must describe thermal_pred: after density(),
+// HydroSolver::predict() or express_kicked(). Particles [0, owned) (this rank's; ghosts follow
+// them), summed in fixed blocks that threads share, so the sums do not depend on the number of
+// threads.
 ConservedTotals conserved_totals(const Particles& p, const HydroConfig& cfg,
                                  std::size_t owned = SIZE_MAX);
 // Every component summed over ranks (ordered sums), total recomputed from the sums.

@@ -109,27 +109,11 @@ struct FormulationThermodynamics {
   }
 };
 
-// The drift's prediction of a volume that kicks its evolved variable itself (kick exponent 1):
-// thermal_pred_i += dthermal_dt_i dt and x_i from it. False, with nothing changed, if
-// thermal_pred_i would be <= 0.
-template <class Volume>
-bool advance_kicked(Particles& p, std::size_t i, double dt, double gamma) {
-  const double next = p.thermal_pred[i] + p.dthermal_dt[i] * dt;
-  if (!(next > 0.0)) return false;
-  p.thermal_pred[i] = next;
-  p.weight[i] = Volume::weight(p.mass[i], next, gamma);
-  return true;
-}
-
 // x_i = m_i, evolves A: y_i = rho_i (Hopkins 2012 eq. 14).
 struct DensityVolume : FormulationThermodynamics<ThermalVariable::entropy> {
   static constexpr bool heating_needs_neighbour_sum = false;
   static constexpr bool kicks_weight = false;  // kicks A: E_th is linear in it
   static double weight(double m, double /*A*/, double /*gamma*/) { return m; }
-  // The drift's prediction of A_i (advance_kicked above).
-  static bool advance_prediction(Particles& p, std::size_t i, double dt, double gamma) {
-    return advance_kicked<DensityVolume>(p, i, dt, gamma);
-  }
   // dx/dt = c m dthermal_dt with this c; weight_changes: whether c can be nonzero (x = m).
   static constexpr bool weight_changes = false;
   static constexpr double weight_rate_factor(double /*gamma*/) { return 0.0; }
@@ -147,10 +131,6 @@ struct EnergyVolume : FormulationThermodynamics<ThermalVariable::energy> {
   static constexpr bool heating_needs_neighbour_sum = false;
   static constexpr bool kicks_weight = false;  // kicks u
   static double weight(double m, double u, double gamma) { return (gamma - 1.0) * m * u; }
-  // The drift's prediction of u_i and x_i (advance_kicked above).
-  static bool advance_prediction(Particles& p, std::size_t i, double dt, double gamma) {
-    return advance_kicked<EnergyVolume>(p, i, dt, gamma);
-  }
   static constexpr bool weight_changes = true;
   static constexpr double weight_rate_factor(double gamma) { return gamma - 1.0; }
 };
@@ -161,19 +141,9 @@ struct EntropyVolume : FormulationThermodynamics<ThermalVariable::entropy> {
   // Kicks s = A^(1/gamma) = x / m: m u = x y^(gamma-1) / (gamma-1) is linear in it at fixed y,
   // where it is proportional to A^(1/gamma) and a kick linear in A would heat a particle whose A
   // grows manyfold in one step by a fraction of the energy its rate carries (docs/equations.md).
+  // Between kicks x / m is the predicted s, which the prediction advances (state_prediction.hpp).
   static constexpr bool kicks_weight = true;
   static double weight(double m, double A, double gamma) { return m * std::pow(A, 1.0 / gamma); }
-  // The drift's prediction: s_i = x_i / m_i + dthermal_dt dt, then x_i = m_i s_i and
-  // A_i = s_i^gamma. x_i holds the predicted s_i between kicks (the weight of the predicted A_i,
-  // which the density loop, the prediction and update_weights keep), so no power of A is taken
-  // and undone. False, with nothing changed, if s_i would be <= 0.
-  static bool advance_prediction(Particles& p, std::size_t i, double dt, double gamma) {
-    const double s = p.weight[i] / p.mass[i] + p.dthermal_dt[i] * dt;
-    if (!(s > 0.0)) return false;
-    p.weight[i] = p.mass[i] * s;
-    p.thermal_pred[i] = std::pow(s, gamma);
-    return true;
-  }
   // x = m s with the kicked s = A^(1/gamma), whose rate dthermal_dt is.
   static constexpr bool weight_changes = true;
   static constexpr double weight_rate_factor(double /*gamma*/) { return 1.0; }

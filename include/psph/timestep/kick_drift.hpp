@@ -8,7 +8,7 @@
 // One global step dt:
 //   kick(dt/2) [v_n -> v_{n+1/2}], drift(dt) [x_{n+1}, pred = v_n + a_n dt],
 //   HydroSolver::predict(dt) [h, thermal_pred, kernel sums], density + forces at t_{n+1},
-//   kick(dt/2) [v_{n+1}], synchronize_predicted().
+//   kick(dt/2) [v_{n+1}], synchronize_predicted() and HydroSolver::express_kicked().
 #include <cstdint>
 #include <span>
 
